@@ -1,0 +1,11 @@
+//! Gravity-gradient torque τ = 3μ/|r|³ · n̂ × (J n̂).
+
+use crate::constants::MU_EARTH_M3_S2;
+use nalgebra::{Matrix3, Vector3};
+
+/// Gravity-gradient torque, body frame, N·m. `nadir_to_sc_b` is the unit
+/// vector from Earth's centre to the spacecraft in body components, `r_m`
+/// the geocentric distance.
+pub fn gravity_gradient_torque_b_nm(inertia_b_kg_m2: &Matrix3<f64>, nadir_to_sc_b: &Vector3<f64>, r_m: f64) -> Vector3<f64> {
+    3.0 * MU_EARTH_M3_S2 / r_m.powi(3) * nadir_to_sc_b.cross(&(inertia_b_kg_m2 * nadir_to_sc_b))
+}

@@ -1,1 +1,19 @@
-//! finepoint-runtime
+//! finepoint-runtime: everything that owns time, processes, files and the
+//! terminal — campaigns over the plant and sensor models, spectral analysis,
+//! reports (CSV, SVG, JSON) and progress display. Components never import
+//! this crate; it drives them.
+//!
+//! ```no_run
+//! use finepoint_runtime::disturbance_campaign::{run_campaign, CampaignOptions};
+//! let result = run_campaign(&CampaignOptions { trials: 4, seed: 1, ..Default::default() }, false).unwrap();
+//! println!("peak at {:.3e} Hz", result.summary.peak_frequency_hz);
+//! ```
+
+pub mod commands;
+pub mod disturbance_campaign;
+pub mod output;
+pub mod plot;
+pub mod progress;
+pub mod seeds;
+pub mod sensing_report;
+pub mod spectrum;

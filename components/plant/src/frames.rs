@@ -66,11 +66,7 @@ pub fn quat_from_rotation_vector(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
 pub fn attitude_error_rad(q_rn: &UnitQuaternion<f64>, q_bn: &UnitQuaternion<f64>) -> Vector3<f64> {
     let dq = q_rn.inverse() * q_bn;
     // Take the short way: flip a negative scalar part.
-    let dq = if dq.w < 0.0 {
-        UnitQuaternion::new_unchecked(-dq.into_inner())
-    } else {
-        dq
-    };
+    let dq = if dq.w < 0.0 { UnitQuaternion::new_unchecked(-dq.into_inner()) } else { dq };
     dq.scaled_axis()
 }
 

@@ -67,10 +67,8 @@ impl Epoch {
         let (y, m) = if month <= 2 { (year - 1, month + 12) } else { (year, month) };
         let a = (f64::from(y) / 100.0).floor();
         let b = 2.0 - a + (a / 4.0).floor();
-        let jd_midnight = (365.25 * (f64::from(y) + 4716.0)).floor() + (30.6001 * (f64::from(m) + 1.0)).floor()
-            + f64::from(day)
-            + b
-            - 1524.5;
+        let jd_midnight =
+            (365.25 * (f64::from(y) + 4716.0)).floor() + (30.6001 * (f64::from(m) + 1.0)).floor() + f64::from(day) + b - 1524.5;
         let frac = (f64::from(hour) * 3600.0 + f64::from(minute) * 60.0 + second) / 86_400.0;
         Ok(Self { jd_utc: jd_midnight + frac })
     }

@@ -14,7 +14,13 @@ fn equatorial(h_m: f64, dir: Vector3<f64>) -> Vector3<f64> {
 #[test]
 fn harris_priester_reproduces_table_values() {
     // (h km, ρ_min, ρ_max) in g/km³, Montenbruck & Gill table 3.8.
-    let published = [(200.0, 255.7, 316.2), (400.0, 2.249, 7.492), (500.0, 0.3916, 2.042), (600.0, 0.08070, 0.6390), (800.0, 0.007069, 0.08059)];
+    let published = [
+        (200.0, 255.7, 316.2),
+        (400.0, 2.249, 7.492),
+        (500.0, 0.3916, 2.042),
+        (600.0, 0.08070, 0.6390),
+        (800.0, 0.007069, 0.08059),
+    ];
     let hp = HarrisPriester::default();
     for (h_km, min, max) in published {
         let (rmin, rmax) = hp.density_bounds_kg_m3(h_km * 1e3);

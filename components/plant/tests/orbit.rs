@@ -83,8 +83,8 @@ fn j2_nodal_regression_matches_closed_form_within_one_percent() {
         }
         let n = t.len() as f64;
         let (mt, mr) = (t.iter().sum::<f64>() / n, raan.iter().sum::<f64>() / n);
-        let slope = t.iter().zip(&raan).map(|(a, b)| (a - mt) * (b - mr)).sum::<f64>()
-            / t.iter().map(|a| (a - mt).powi(2)).sum::<f64>();
+        let slope =
+            t.iter().zip(&raan).map(|(a, b)| (a - mt) * (b - mr)).sum::<f64>() / t.iter().map(|a| (a - mt).powi(2)).sum::<f64>();
         // Independent closed form, written out here: −(3/2) n J2 (R/p)² cos i.
         let a = el.semi_major_axis_m;
         let mean_motion = (MU_EARTH_M3_S2 / a.powi(3)).sqrt();

@@ -82,7 +82,13 @@ pub struct GraspPoint {
 impl SensingBudget {
     /// Centroid error using every star in a field of half-angle
     /// `fov_half_angle_deg` down to `limit_mag`, sampled at `rate_hz`.
-    pub fn all_starlight(&self, aperture_mm: f64, fov_half_angle_deg: f64, limit_mag: f64, rate_hz: f64) -> Result<GraspPoint, ConfigError> {
+    pub fn all_starlight(
+        &self,
+        aperture_mm: f64,
+        fov_half_angle_deg: f64,
+        limit_mag: f64,
+        rate_hz: f64,
+    ) -> Result<GraspPoint, ConfigError> {
         positive("aperture_mm", aperture_mm)?;
         in_range("fov_half_angle_deg", fov_half_angle_deg, 1e-6, 90.0)?;
         in_range("limit_mag", limit_mag, STAR_DENSITY[0].0, STAR_DENSITY[STAR_DENSITY.len() - 1].0)?;

@@ -42,11 +42,9 @@ impl KeplerElements {
         positive("semi_major_axis_m", self.semi_major_axis_m)?;
         in_range("eccentricity", self.eccentricity, 0.0, 0.99)?;
         in_range("inclination_deg", self.inclination_rad.to_degrees(), 0.0, 180.0)?;
-        for (k, v) in [
-            ("raan_deg", self.raan_rad),
-            ("arg_perigee_deg", self.arg_perigee_rad),
-            ("mean_anomaly_deg", self.mean_anomaly_rad),
-        ] {
+        for (k, v) in
+            [("raan_deg", self.raan_rad), ("arg_perigee_deg", self.arg_perigee_rad), ("mean_anomaly_deg", self.mean_anomaly_rad)]
+        {
             in_range(k, v.to_degrees(), -360.0, 360.0)?;
         }
         let perigee_alt_km = (self.semi_major_axis_m * (1.0 - self.eccentricity) - R_EARTH_M) / 1e3;

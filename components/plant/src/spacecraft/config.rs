@@ -82,11 +82,7 @@ impl SpacecraftConfig {
         non_negative("absorbed", self.absorbed)?;
         let sum = self.specular + self.diffuse + self.absorbed;
         if (sum - 1.0).abs() > 1e-3 {
-            return Err(ConfigError::new(
-                "specular + diffuse + absorbed",
-                sum,
-                "fractions that sum to 1 (within 0.001)",
-            ));
+            return Err(ConfigError::new("specular + diffuse + absorbed", sum, "fractions that sum to 1 (within 0.001)"));
         }
         in_range("drag_coefficient", self.drag_coefficient, 0.0, 10.0)?;
         Ok(())

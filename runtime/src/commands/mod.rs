@@ -1,0 +1,22 @@
+//! The work behind each CLI subcommand: validate, run, write outputs, print
+//! the human summary. `src/main.rs` only parses arguments and dispatches here.
+
+pub mod disturbances;
+pub mod sensing;
+
+/// Why a command failed; every message says what to change.
+#[derive(Debug, thiserror::Error)]
+pub enum CommandError {
+    /// An option value is out of range.
+    #[error(transparent)]
+    Config(#[from] finepoint_plant::validate::ConfigError),
+    /// An option is missing.
+    #[error("{0}")]
+    Usage(String),
+    /// An output could not be written.
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
+    /// A sweep failed.
+    #[error(transparent)]
+    Sweep(#[from] crate::sensing_report::SweepError),
+}

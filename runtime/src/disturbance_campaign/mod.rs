@@ -1,0 +1,121 @@
+//! The disturbance-spectrum campaign (`finepoint disturbances`): N trials
+//! drawn from the campaign dispersion (orbit, epoch, inertia, CG offset,
+//! attitude), each integrated for a number of orbital periods at inertially
+//! fixed attitude; the disturbance torque's one-sided ASD per trial and the
+//! maximum over trials per frequency bin, as the study plotted it.
+
+mod report;
+mod trial;
+
+pub use report::{write_outputs, SpectrumRow, Summary, TrialRow};
+pub use trial::{run_trial, TrialResult, TrialSetup};
+
+use crate::progress;
+use crate::spectrum::Spectrum;
+use finepoint_plant::orbit::OrbitDispersion;
+use finepoint_plant::spacecraft::{InertiaDispersion, Spacecraft};
+use finepoint_plant::validate::{in_range, ConfigError};
+use rayon::prelude::*;
+
+/// What a campaign needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampaignOptions {
+    /// Number of trials (≥ 1).
+    pub trials: u64,
+    /// Campaign seed; trial i uses stream i of it.
+    pub seed: u64,
+    /// Orbital periods integrated per trial (default 10).
+    pub periods: f64,
+    /// Torque sample rate F_s, Hz (default 1).
+    pub sample_rate_hz: f64,
+    /// Orbit and epoch dispersion.
+    pub orbit: OrbitDispersion,
+    /// Inertia and CG dispersion.
+    pub inertia: InertiaDispersion,
+    /// The nominal spacecraft.
+    pub spacecraft: Spacecraft,
+}
+
+impl Default for CampaignOptions {
+    fn default() -> Self {
+        Self {
+            trials: 20,
+            seed: 1,
+            periods: 10.0,
+            sample_rate_hz: 1.0,
+            orbit: OrbitDispersion::default(),
+            inertia: InertiaDispersion::default(),
+            spacecraft: Spacecraft::default(),
+        }
+    }
+}
+
+impl CampaignOptions {
+    /// Reject values the campaign cannot run with; keys are CLI option names.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        in_range("--trials", self.trials as f64, 1.0, 1e6)?;
+        in_range("--periods", self.periods, 1.0, 1000.0)?;
+        in_range("--sample-rate-hz", self.sample_rate_hz, 1e-3, 100.0)?;
+        self.orbit.validate().map_err(|e| e.under("orbit"))?;
+        self.inertia.validate().map_err(|e| e.under("inertia"))?;
+        Ok(())
+    }
+}
+
+/// Per-source maximum envelopes on the common grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Envelopes {
+    /// Total disturbance torque.
+    pub total: Spectrum,
+    /// Gravity gradient alone.
+    pub gravity_gradient: Spectrum,
+    /// Drag alone.
+    pub drag: Spectrum,
+    /// Solar pressure alone.
+    pub solar: Spectrum,
+}
+
+/// Everything a campaign produced.
+#[derive(Debug, Clone)]
+pub struct CampaignResult {
+    /// Per-trial results, in trial order.
+    pub trials: Vec<TrialResult>,
+    /// Max-over-trials spectra.
+    pub envelopes: Envelopes,
+    /// The summary numbers.
+    pub summary: Summary,
+}
+
+fn envelope(trials: &[TrialResult], pick: impl Fn(&TrialResult) -> &Spectrum) -> Spectrum {
+    // The finest grid among the trials: the longest record.
+    let finest = trials.iter().map(&pick).min_by(|a, b| a.df_hz.total_cmp(&b.df_hz)).expect("at least one trial");
+    let (df, len) = (finest.df_hz, finest.asd.len());
+    let mut env = Spectrum { df_hz: df, asd: vec![0.0; len] };
+    for t in trials {
+        env.max_with(&pick(t).resample(df, len));
+    }
+    env
+}
+
+/// Run every trial (in parallel on all cores) and combine them.
+pub fn run_campaign(opts: &CampaignOptions, show_progress: bool) -> Result<CampaignResult, ConfigError> {
+    opts.validate()?;
+    let bar = progress::bar(opts.trials, "disturbance trials", show_progress);
+    let trials: Vec<TrialResult> = (0..opts.trials)
+        .into_par_iter()
+        .map(|i| {
+            let r = run_trial(&TrialSetup::draw(opts, i), opts.periods, opts.sample_rate_hz);
+            bar.inc(1);
+            r
+        })
+        .collect();
+    bar.finish_and_clear();
+    let envelopes = Envelopes {
+        total: envelope(&trials, |t| &t.spectra.total),
+        gravity_gradient: envelope(&trials, |t| &t.spectra.gravity_gradient),
+        drag: envelope(&trials, |t| &t.spectra.drag),
+        solar: envelope(&trials, |t| &t.spectra.solar),
+    };
+    let summary = Summary::from_results(opts, &trials, &envelopes);
+    Ok(CampaignResult { trials, envelopes, summary })
+}

@@ -1,0 +1,192 @@
+//! The campaign's outputs: spectrum.csv, trials.csv, spectrum.svg and
+//! summary.json.
+
+use super::{CampaignOptions, CampaignResult, Envelopes, TrialResult};
+use crate::output::{OutputDir, OutputError};
+use crate::plot::{decimate_log_max, LogLogChart, RefLine, Series, PALETTE};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// The summary written to summary.json.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// Number of trials.
+    pub trials: u64,
+    /// Campaign seed.
+    pub seed: u64,
+    /// Orbital periods per trial.
+    pub periods: f64,
+    /// Sample rate, Hz.
+    pub sample_rate_hz: f64,
+    /// Mean orbital frequency over trials, Hz.
+    pub orbital_frequency_hz: f64,
+    /// Frequency of the max-envelope peak, Hz.
+    pub peak_frequency_hz: f64,
+    /// The peak divided by the mean orbital frequency.
+    pub peak_harmonic: f64,
+    /// Height of the max-envelope peak, µN·m/√Hz.
+    pub peak_asd_unm_per_rthz: f64,
+    /// Fraction of the envelope's spectral energy between 0.1 and 10 mHz.
+    pub band_fraction_0p1_to_10_mhz: f64,
+    /// Median over trials of each trial's own band fraction.
+    pub band_fraction_trial_median: f64,
+    /// Per-source envelope peaks: (frequency Hz, µN·m/√Hz).
+    pub peak_by_source: SourcePeaks,
+    /// Median over trials of the RMS total torque, µN·m.
+    pub rms_total_median_unm: f64,
+}
+
+/// Peak (frequency, height) of each source's envelope.
+#[derive(Debug, Clone, Serialize)]
+pub struct SourcePeaks {
+    /// Gravity gradient.
+    pub gravity_gradient: (f64, f64),
+    /// Drag.
+    pub drag: (f64, f64),
+    /// Solar pressure.
+    pub solar: (f64, f64),
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+impl Summary {
+    /// Summarise trials and envelopes.
+    pub fn from_results(opts: &CampaignOptions, trials: &[TrialResult], env: &Envelopes) -> Self {
+        let f_orb = trials.iter().map(|t| t.orbital_frequency_hz).sum::<f64>() / trials.len() as f64;
+        let (f_peak, a_peak) = env.total.peak();
+        Self {
+            trials: opts.trials,
+            seed: opts.seed,
+            periods: opts.periods,
+            sample_rate_hz: opts.sample_rate_hz,
+            orbital_frequency_hz: f_orb,
+            peak_frequency_hz: f_peak,
+            peak_harmonic: f_peak / f_orb,
+            peak_asd_unm_per_rthz: a_peak,
+            band_fraction_0p1_to_10_mhz: env.total.band_fraction(1e-4, 1e-2),
+            band_fraction_trial_median: median(trials.iter().map(|t| t.spectra.total.band_fraction(1e-4, 1e-2)).collect()),
+            peak_by_source: SourcePeaks {
+                gravity_gradient: env.gravity_gradient.peak(),
+                drag: env.drag.peak(),
+                solar: env.solar.peak(),
+            },
+            rms_total_median_unm: median(trials.iter().map(|t| t.rms_total_nm * 1e6).collect()),
+        }
+    }
+}
+
+/// One row of spectrum.csv.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpectrumRow {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Max over trials of the total torque ASD, µN·m/√Hz.
+    pub asd_total_unm_per_rthz: f64,
+    /// Same, gravity gradient only.
+    pub asd_gravity_gradient_unm_per_rthz: f64,
+    /// Same, drag only.
+    pub asd_drag_unm_per_rthz: f64,
+    /// Same, solar pressure only.
+    pub asd_solar_unm_per_rthz: f64,
+}
+
+/// One row of trials.csv.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrialRow {
+    /// Trial index (rerun alone with the same seed).
+    pub trial: u64,
+    /// Semi-major axis altitude, km.
+    pub altitude_km: f64,
+    /// Eccentricity.
+    pub eccentricity: f64,
+    /// Inclination, degrees.
+    pub inclination_deg: f64,
+    /// Start epoch, Julian date UTC.
+    pub epoch_jd: f64,
+    /// Orbital frequency, Hz.
+    pub orbital_frequency_hz: f64,
+    /// Samples.
+    pub samples: usize,
+    /// Frequency of this trial's peak, Hz.
+    pub peak_frequency_hz: f64,
+    /// Height of this trial's peak, µN·m/√Hz.
+    pub peak_asd_unm_per_rthz: f64,
+    /// RMS torque (mean removed), µN·m: total, gravity gradient, drag, solar.
+    pub rms_total_unm: f64,
+    /// Gravity-gradient RMS, µN·m.
+    pub rms_gravity_gradient_unm: f64,
+    /// Drag RMS, µN·m.
+    pub rms_drag_unm: f64,
+    /// Solar RMS, µN·m.
+    pub rms_solar_unm: f64,
+    /// Fraction of samples in shadow.
+    pub shadow_fraction: f64,
+}
+
+fn trial_row(t: &TrialResult) -> TrialRow {
+    let (f, a) = t.spectra.total.peak();
+    TrialRow {
+        trial: t.setup.index,
+        altitude_km: (t.setup.elements.semi_major_axis_m - finepoint_plant::constants::R_EARTH_M) / 1e3,
+        eccentricity: t.setup.elements.eccentricity,
+        inclination_deg: t.setup.elements.inclination_rad.to_degrees(),
+        epoch_jd: t.setup.epoch.jd_utc(),
+        orbital_frequency_hz: t.orbital_frequency_hz,
+        samples: t.samples,
+        peak_frequency_hz: f,
+        peak_asd_unm_per_rthz: a,
+        rms_total_unm: t.rms_total_nm * 1e6,
+        rms_gravity_gradient_unm: t.rms_by_source_nm[0] * 1e6,
+        rms_drag_unm: t.rms_by_source_nm[1] * 1e6,
+        rms_solar_unm: t.rms_by_source_nm[2] * 1e6,
+        shadow_fraction: t.shadow_fraction,
+    }
+}
+
+/// Write spectrum.csv, trials.csv, spectrum.svg and summary.json into `out`.
+pub fn write_outputs(result: &CampaignResult, out: &OutputDir) -> Result<Vec<PathBuf>, OutputError> {
+    let env = &result.envelopes;
+    let rows: Vec<SpectrumRow> = (0..env.total.asd.len())
+        .map(|i| SpectrumRow {
+            frequency_hz: env.total.frequency_hz(i),
+            asd_total_unm_per_rthz: env.total.asd[i],
+            asd_gravity_gradient_unm_per_rthz: env.gravity_gradient.asd[i],
+            asd_drag_unm_per_rthz: env.drag.asd[i],
+            asd_solar_unm_per_rthz: env.solar.asd[i],
+        })
+        .collect();
+    let mut written = vec![out.write_csv("spectrum.csv", &rows)?];
+    let trials: Vec<TrialRow> = result.trials.iter().map(trial_row).collect();
+    written.push(out.write_csv("trials.csv", &trials)?);
+    let f_orb = result.summary.orbital_frequency_hz;
+    let curve = |name: &str, s: &crate::spectrum::Spectrum, color, dashed| Series {
+        name: name.to_string(),
+        points: decimate_log_max(&(0..s.asd.len()).map(|i| (s.frequency_hz(i), s.asd[i])).collect::<Vec<_>>(), 1500),
+        color,
+        dashed,
+    };
+    let chart = LogLogChart {
+        title: format!("Disturbance torque ASD, max over {} trials", result.summary.trials),
+        x_label: "frequency [Hz]".into(),
+        y_label: "ASD [µN·m/√Hz]".into(),
+        series: vec![
+            curve("total", &env.total, PALETTE[0], false),
+            curve("gravity gradient", &env.gravity_gradient, PALETTE[1], true),
+            curve("drag", &env.drag, PALETTE[2], true),
+            curve("solar pressure", &env.solar, PALETTE[3], true),
+        ],
+        vlines: (1..=6).map(|h| RefLine { at: h as f64 * f_orb, label: format!("{h}f") }).collect(),
+        hlines: vec![],
+    };
+    written.push(chart.write(out, "spectrum.svg")?);
+    written.push(out.write_json("summary.json", &result.summary)?);
+    Ok(written)
+}

@@ -1,0 +1,173 @@
+//! SVG line charts (plotters, SVG backend, no system fonts): log-log spectra
+//! and sweeps, with labelled vertical and horizontal reference lines.
+
+use crate::output::{OutputDir, OutputError};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::PathBuf;
+
+/// A palette that stays legible on white.
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+/// One curve.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// (x, y) points; non-positive or non-finite points are skipped on log axes.
+    pub points: Vec<(f64, f64)>,
+    /// Colour.
+    pub color: RGBColor,
+    /// Dashed instead of solid.
+    pub dashed: bool,
+}
+
+/// A straight reference line across the plot.
+#[derive(Debug, Clone)]
+pub struct RefLine {
+    /// Where it crosses its axis.
+    pub at: f64,
+    /// Label drawn beside it.
+    pub label: String,
+}
+
+/// A chart with logarithmic axes.
+#[derive(Debug, Clone, Default)]
+pub struct LogLogChart {
+    /// Title above the plot.
+    pub title: String,
+    /// X axis description (with unit).
+    pub x_label: String,
+    /// Y axis description (with unit).
+    pub y_label: String,
+    /// The curves.
+    pub series: Vec<Series>,
+    /// Vertical reference lines at x positions.
+    pub vlines: Vec<RefLine>,
+    /// Horizontal reference lines at y positions.
+    pub hlines: Vec<RefLine>,
+}
+
+/// Thin a log-x curve to at most `buckets` points, keeping the largest y
+/// in each log-spaced bucket of x (peaks survive; a spectrum's envelope is
+/// unchanged at plot resolution).
+pub fn decimate_log_max(points: &[(f64, f64)], buckets: usize) -> Vec<(f64, f64)> {
+    let pos: Vec<(f64, f64)> = points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0).collect();
+    if pos.len() <= buckets || buckets == 0 {
+        return pos;
+    }
+    let (lo, hi) = (pos[0].0.log10(), pos[pos.len() - 1].0.log10());
+    let width = (hi - lo) / buckets as f64;
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(buckets);
+    let mut current: Option<(usize, (f64, f64))> = None;
+    for p in pos {
+        let b = (((p.0.log10() - lo) / width) as usize).min(buckets - 1);
+        match current {
+            Some((cb, best)) if cb == b => {
+                if p.1 > best.1 {
+                    current = Some((b, p));
+                }
+            }
+            _ => {
+                if let Some((_, best)) = current {
+                    out.push(best);
+                }
+                current = Some((b, p));
+            }
+        }
+    }
+    if let Some((_, best)) = current {
+        out.push(best);
+    }
+    out
+}
+
+fn plot_err(path: &std::path::Path, e: impl std::fmt::Display) -> OutputError {
+    OutputError::Plot { path: path.to_path_buf(), message: e.to_string() }
+}
+
+fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    (lo.is_finite() && hi.is_finite()).then(|| if lo == hi { (lo / 2.0, hi * 2.0) } else { (lo, hi) })
+}
+
+impl LogLogChart {
+    /// Render to `name` (SVG) inside `out`.
+    pub fn write(&self, out: &OutputDir, name: &str) -> Result<PathBuf, OutputError> {
+        let path = out.path(name);
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (960, 620)).into_drawing_area();
+            self.draw(&root).map_err(|e| plot_err(&path, e))?;
+            root.present().map_err(|e| plot_err(&path, e))?;
+        }
+        out.write_bytes(name, svg.as_bytes())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        let xs = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(self.vlines.iter().map(|l| l.at));
+        let ys = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(self.hlines.iter().map(|l| l.at));
+        let (x0, x1) = bounds(xs).unwrap_or((1.0, 10.0));
+        let (y0, y1) = bounds(ys).unwrap_or((1.0, 10.0));
+        let (y0, y1) = (y0 / 1.5, y1 * 1.5);
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .x_label_formatter(&|v| format!("{v:.0e}"))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .draw()?;
+        let grey = RGBColor(120, 120, 120);
+        for l in &self.vlines {
+            chart.draw_series(DashedLineSeries::new(vec![(l.at, y0), (l.at, y1)], 4, 4, grey.stroke_width(1)))?;
+            chart.draw_series(std::iter::once(Text::new(
+                l.label.clone(),
+                (l.at, y1 / 1.3),
+                ("sans-serif", 12).into_font().color(&grey),
+            )))?;
+        }
+        for l in &self.hlines {
+            chart.draw_series(DashedLineSeries::new(vec![(x0, l.at), (x1, l.at)], 6, 4, BLACK.stroke_width(1)))?;
+            chart.draw_series(std::iter::once(Text::new(
+                l.label.clone(),
+                (x0 * 1.05, l.at * 1.1),
+                ("sans-serif", 13).into_font(),
+            )))?;
+        }
+        for s in &self.series {
+            let pts: Vec<(f64, f64)> =
+                s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0 && *y > 0.0).collect();
+            let color = s.color;
+            let style = color.stroke_width(2);
+            let anno = if s.dashed {
+                chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?
+            } else {
+                chart.draw_series(LineSeries::new(pts, style))?
+            };
+            anno.label(s.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}

@@ -1,5 +1,40 @@
-//! finepoint-estimator: the multiplicative extended Kalman filter (MEKF) that
-//! estimates attitude, body rate, gyro bias, external torque and its rate
-//! from gyro, star tracker and telescope samples (PHYSICS.md, "Estimator").
+//! finepoint-estimator: the multiplicative extended Kalman filter (MEKF,
+//! Lefferts, Markley & Shuster 1982) of PHYSICS.md.
 //!
-//! Empty for now: it arrives with the closed-loop issue.
+//! The attitude is carried as a quaternion and estimated through a
+//! 3-component error that is reset into the quaternion after every update.
+//! Because an external torque is only observable through the dynamics, the
+//! filter carries the body rate as a state and uses the gyro as a
+//! measurement. Error state (15): `[δθ, δω, δb, δτ, δτ̇]` — attitude, body
+//! rate, gyro bias, external torque and its rate (a random walk),
+//! propagated with the rigid-body model and the applied torque.
+//! Measurements: gyro (ω + b), star tracker (attitude), telescope (two
+//! line-of-sight angles; a sample flagged invalid is skipped). Joseph-form
+//! covariance update, symmetrised every step.
+//!
+//! ```
+//! use finepoint_estimator::{Mekf, MekfConfig, Measurements, SensorModel};
+//! use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+//! let model = SensorModel::paper_default(Matrix3::from_diagonal(&Vector3::new(0.0417, 0.0833, 0.1083)), Vector3::x());
+//! let mut f = Mekf::new(model, MekfConfig::default(), 1.0).unwrap();
+//! let m = Measurements {
+//!     gyro_rad_s: Some(Vector3::zeros()),
+//!     star_tracker_q_bn: Some(UnitQuaternion::identity()),
+//!     telescope_los_rad: Some([0.0, 0.0]),
+//!     applied_torque_b_nm: Vector3::zeros(),
+//! };
+//! f.step(&m).unwrap();
+//! assert!(f.is_initialised());
+//! // After the first step the line of sight is known to the telescope's 0.5″.
+//! let p = f.covariance();
+//! assert!(p[(1, 1)].sqrt() < 0.6 * 4.85e-6);
+//! ```
+
+mod config;
+mod filter;
+mod model;
+mod update;
+
+pub use config::{MekfConfig, SensorModel};
+pub use filter::{EstimatorError, Measurements, Mekf, StateEstimate};
+pub use model::{discretize, error_dynamics, N};

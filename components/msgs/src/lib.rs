@@ -1,6 +1,201 @@
 //! finepoint-msgs: the wire contract between the scheduler, the estimator
-//! and the controller — `#[repr(C)]`, fixed-size, zero-copy message types.
+//! and the controller — `#[repr(C)]`, `Copy`, fixed-size messages that
+//! iceoryx2 can move through shared memory without serialisation.
 //!
-//! The message types arrive with the closed-loop issue; this crate exists
-//! now so the layering (`runtime` → `components/*` → `msgs`) is fixed from
-//! the start.
+//! Every message carries its `tick` and simulation time `t_ns`, and
+//! wall-clock monotonic stamps taken at publish. The stamps are timing,
+//! never behaviour: [`Deterministic::write_deterministic`] writes every field
+//! *except* them, and that is what determinism digests and replay compare.
+//!
+//! ```
+//! use finepoint_msgs::{Command, Deterministic};
+//! let mut a = Command::default();
+//! a.tick = 7;
+//! a.torque_b_nm = [1e-6, 0.0, -2e-6];
+//! let mut b = a;
+//! b.publish_mono_ns = 123_456; // timing differs ...
+//! b.solve_ns = 999;
+//! let (mut ba, mut bb) = (Vec::new(), Vec::new());
+//! a.write_deterministic(&mut ba);
+//! b.write_deterministic(&mut bb);
+//! assert_eq!(ba, bb); // ... behaviour does not.
+//! ```
+
+use iceoryx2::prelude::ZeroCopySend;
+
+/// Number of error states of the estimator (δθ, δω, δb, δτ, δτ̇).
+pub const ERROR_STATES: usize = 15;
+
+/// Writes the behaviour-defining fields of a message (no timing stamps) as
+/// little-endian bytes, in declaration order.
+pub trait Deterministic {
+    /// Append the deterministic bytes to `out`.
+    fn write_deterministic(&self, out: &mut Vec<u8>);
+}
+
+fn put_f64s(out: &mut Vec<u8>, v: &[f64]) {
+    for x in v {
+        out.extend_from_slice(&x.to_le_bytes());
+    }
+}
+
+/// Sensor samples taken from the plant state at t_k (scheduler → estimator).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[type_name("finepoint::SensorSample::v1")]
+pub struct SensorSample {
+    /// Control tick k.
+    pub tick: u64,
+    /// Simulation time t_k, ns.
+    pub t_ns: u64,
+    /// Gyro rate measurement, body frame, rad/s.
+    pub gyro_rad_s: [f64; 3],
+    /// Star tracker attitude measurement q̃_bn, scalar-first.
+    pub star_tracker_q_bn: [f64; 4],
+    /// Telescope line-of-sight angles of the guide star, rad.
+    pub telescope_los_rad: [f64; 2],
+    /// 1 when the guide star was inside the telescope's field, else 0.
+    pub telescope_valid: u32,
+    /// 1 when the star tracker produced a solution, else 0.
+    pub star_tracker_valid: u32,
+    /// Torque the actuator applied over [t_k−1, t_k), body frame, N·m.
+    pub applied_torque_b_nm: [f64; 3],
+    /// Monotonic clock at publish, ns (timing only).
+    pub publish_mono_ns: u64,
+}
+
+impl Default for SensorSample {
+    fn default() -> Self {
+        Self {
+            tick: 0,
+            t_ns: 0,
+            gyro_rad_s: [0.0; 3],
+            star_tracker_q_bn: [1.0, 0.0, 0.0, 0.0],
+            telescope_los_rad: [0.0; 2],
+            telescope_valid: 0,
+            star_tracker_valid: 0,
+            applied_torque_b_nm: [0.0; 3],
+            publish_mono_ns: 0,
+        }
+    }
+}
+
+impl Deterministic for SensorSample {
+    fn write_deterministic(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.tick.to_le_bytes());
+        out.extend_from_slice(&self.t_ns.to_le_bytes());
+        put_f64s(out, &self.gyro_rad_s);
+        put_f64s(out, &self.star_tracker_q_bn);
+        put_f64s(out, &self.telescope_los_rad);
+        out.extend_from_slice(&self.telescope_valid.to_le_bytes());
+        out.extend_from_slice(&self.star_tracker_valid.to_le_bytes());
+        put_f64s(out, &self.applied_torque_b_nm);
+    }
+}
+
+/// The estimator's state estimate at t_k (estimator → controller, scheduler).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[type_name("finepoint::Estimate::v1")]
+pub struct Estimate {
+    /// Control tick k.
+    pub tick: u64,
+    /// Simulation time t_k, ns.
+    pub t_ns: u64,
+    /// Estimated attitude q̂_bn, scalar-first.
+    pub q_bn: [f64; 4],
+    /// Estimated body rate, rad/s.
+    pub omega_b_rad_s: [f64; 3],
+    /// Estimated gyro bias, rad/s.
+    pub gyro_bias_rad_s: [f64; 3],
+    /// Estimated external torque, body frame, N·m.
+    pub torque_b_nm: [f64; 3],
+    /// Estimated rate of change of the external torque, N·m/s.
+    pub torque_rate_b_nm_s: [f64; 3],
+    /// Error-state covariance, row-major 15 × 15, over [δθ, δω, δb, δτ, δτ̇].
+    pub covariance: [f64; ERROR_STATES * ERROR_STATES],
+    /// Estimator compute time for this tick, ns (timing only).
+    pub compute_ns: u64,
+    /// Monotonic clock at publish, ns (timing only).
+    pub publish_mono_ns: u64,
+}
+
+impl Default for Estimate {
+    fn default() -> Self {
+        Self {
+            tick: 0,
+            t_ns: 0,
+            q_bn: [1.0, 0.0, 0.0, 0.0],
+            omega_b_rad_s: [0.0; 3],
+            gyro_bias_rad_s: [0.0; 3],
+            torque_b_nm: [0.0; 3],
+            torque_rate_b_nm_s: [0.0; 3],
+            covariance: [0.0; ERROR_STATES * ERROR_STATES],
+            compute_ns: 0,
+            publish_mono_ns: 0,
+        }
+    }
+}
+
+impl Deterministic for Estimate {
+    fn write_deterministic(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.tick.to_le_bytes());
+        out.extend_from_slice(&self.t_ns.to_le_bytes());
+        put_f64s(out, &self.q_bn);
+        put_f64s(out, &self.omega_b_rad_s);
+        put_f64s(out, &self.gyro_bias_rad_s);
+        put_f64s(out, &self.torque_b_nm);
+        put_f64s(out, &self.torque_rate_b_nm_s);
+        put_f64s(out, &self.covariance);
+    }
+}
+
+/// Solver status codes carried in [`Command::status`].
+pub mod status {
+    /// The QP was solved to full accuracy.
+    pub const SOLVED: u32 = 0;
+    /// The QP was solved to reduced accuracy (used, counted).
+    pub const ALMOST_SOLVED: u32 = 1;
+    /// The solver failed; the LQR fallback was applied.
+    pub const FAILED: u32 = 2;
+    /// The command came from the LQR law by design (no QP).
+    pub const LQR: u32 = 3;
+}
+
+/// The torque command for [t_k, t_k+1) (controller → scheduler).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend)]
+#[type_name("finepoint::Command::v1")]
+pub struct Command {
+    /// Control tick k.
+    pub tick: u64,
+    /// Simulation time t_k, ns.
+    pub t_ns: u64,
+    /// Commanded body torque, N·m.
+    pub torque_b_nm: [f64; 3],
+    /// Interior-point iterations of the solve (0 for LQR).
+    pub iterations: u32,
+    /// One of [`status`].
+    pub status: u32,
+    /// 1 when the LQR fallback replaced a failed solve.
+    pub fallback: u32,
+    /// Padding (always 0).
+    pub reserved: u32,
+    /// Solve time measured around the solver call, ns (timing only).
+    pub solve_ns: u64,
+    /// Controller compute time for this tick, ns (timing only).
+    pub compute_ns: u64,
+    /// Monotonic clock at publish, ns (timing only).
+    pub publish_mono_ns: u64,
+}
+
+impl Deterministic for Command {
+    fn write_deterministic(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.tick.to_le_bytes());
+        out.extend_from_slice(&self.t_ns.to_le_bytes());
+        put_f64s(out, &self.torque_b_nm);
+        out.extend_from_slice(&self.iterations.to_le_bytes());
+        out.extend_from_slice(&self.status.to_le_bytes());
+        out.extend_from_slice(&self.fallback.to_le_bytes());
+    }
+}

@@ -1,0 +1,93 @@
+//! Controller configuration (TOML `[controller]`): which law, the cost
+//! weights as Bryson references, the horizon and the solver settings.
+
+use finepoint_plant::constants::ARCSEC_RAD;
+use finepoint_plant::validate::{in_range, positive, ConfigError};
+use nalgebra::{SMatrix, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Which control law runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// Model-predictive control on clarabel.
+    #[default]
+    Mpc,
+    /// The infinite-horizon LQR law.
+    Lqr,
+}
+
+/// Solver accuracy presets (clarabel).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverPreset {
+    /// clarabel's default tolerances (1e-8) with iterative refinement.
+    #[default]
+    Accurate,
+    /// Tolerances 1e-6, no iterative refinement: about 2× faster at N = 50.
+    Fast,
+    /// Tolerances 1e-11 (for equivalence tests).
+    Tight,
+}
+
+/// Controller configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerConfig {
+    /// The law (default MPC).
+    pub kind: ControllerKind,
+    /// Prediction horizon N (10–100, default 20).
+    pub horizon: usize,
+    /// Bryson reference of the attitude error, arcsec: Q_θ = 1/θ_ref².
+    pub attitude_ref_arcsec: f64,
+    /// Bryson reference of the rate, arcsec/s: Q_ω = 1/ω_ref².
+    pub rate_ref_arcsec_s: f64,
+    /// Bryson reference of the net torque, N·m: R = 1/u_ref².
+    pub torque_ref_nm: f64,
+    /// Per-axis torque limit, N·m (the actuator's, default 2e-3).
+    pub torque_limit_nm: f64,
+    /// Solver accuracy preset.
+    pub solver: SolverPreset,
+    /// Solver iteration cap (default 100).
+    pub max_iterations: u32,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self {
+            kind: ControllerKind::Mpc,
+            horizon: 20,
+            attitude_ref_arcsec: 0.1,
+            rate_ref_arcsec_s: 0.1,
+            torque_ref_nm: 1e-6,
+            torque_limit_nm: finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM,
+            solver: SolverPreset::Accurate,
+            max_iterations: 100,
+        }
+    }
+}
+
+impl ControllerConfig {
+    /// Reject out-of-range values (keys as in `[controller]`).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        in_range("horizon", self.horizon as f64, 10.0, 100.0)?;
+        positive("attitude_ref_arcsec", self.attitude_ref_arcsec)?;
+        positive("rate_ref_arcsec_s", self.rate_ref_arcsec_s)?;
+        positive("torque_ref_nm", self.torque_ref_nm)?;
+        positive("torque_limit_nm", self.torque_limit_nm)?;
+        in_range("max_iterations", f64::from(self.max_iterations), 1.0, 10_000.0)?;
+        Ok(())
+    }
+
+    /// State weight Q (6 × 6, rad and rad/s).
+    pub fn q(&self) -> SMatrix<f64, 6, 6> {
+        let qt = 1.0 / (self.attitude_ref_arcsec * ARCSEC_RAD).powi(2);
+        let qw = 1.0 / (self.rate_ref_arcsec_s * ARCSEC_RAD).powi(2);
+        SMatrix::<f64, 6, 6>::from_diagonal(&SMatrix::<f64, 6, 1>::from_column_slice(&[qt, qt, qt, qw, qw, qw]))
+    }
+
+    /// Net-torque weight R (3 × 3, N·m).
+    pub fn r(&self) -> nalgebra::Matrix3<f64> {
+        nalgebra::Matrix3::from_diagonal(&Vector3::repeat(1.0 / self.torque_ref_nm.powi(2)))
+    }
+}

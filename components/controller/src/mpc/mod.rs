@@ -1,0 +1,153 @@
+//! MPC on clarabel: the solver is built once; each tick only the constraint
+//! right-hand side b (initial state and disturbance-shifted torque box)
+//! is updated in place, then re-solved. The status is checked every tick and
+//! a failed solve falls back to the LQR law, counted.
+
+mod qp;
+
+pub use qp::QpLayout;
+
+use crate::config::{ControllerConfig, SolverPreset};
+use crate::dare::DareError;
+use crate::lqr::{ControlInput, Lqr};
+use crate::model::PointingModel;
+use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus};
+use finepoint_plant::constants::ARCSEC_RAD;
+use nalgebra::{SMatrix, Vector3};
+
+/// Why an MPC could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum MpcError {
+    /// The controller configuration is invalid.
+    #[error(transparent)]
+    Config(#[from] finepoint_plant::validate::ConfigError),
+    /// The terminal-cost Riccati equation failed.
+    #[error(transparent)]
+    Dare(#[from] DareError),
+    /// clarabel refused the problem.
+    #[error("clarabel rejected the MPC problem: {0}")]
+    Solver(String),
+}
+
+/// How one tick's command was obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MpcStatus {
+    /// Solved to full accuracy.
+    Solved,
+    /// Solved to reduced accuracy (used).
+    AlmostSolved,
+    /// The solve failed; the LQR law was applied.
+    Fallback,
+}
+
+/// One tick's result.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MpcOutput {
+    /// The torque command (within the limit), N·m.
+    pub torque_b_nm: Vector3<f64>,
+    /// Interior-point iterations.
+    pub iterations: u32,
+    /// How the command was obtained.
+    pub status: MpcStatus,
+}
+
+/// The model-predictive controller.
+pub struct Mpc {
+    layout: QpLayout,
+    solver: DefaultSolver<f64>,
+    lqr: Lqr,
+    b: Vec<f64>,
+    limit_nm: f64,
+    dt_s: f64,
+    builds: u32,
+    fallbacks: u64,
+}
+
+fn settings(cfg: &ControllerConfig) -> DefaultSettings<f64> {
+    let mut s = DefaultSettingsBuilder::default().build().expect("default clarabel settings build");
+    s.verbose = false;
+    s.presolve_enable = false;
+    s.max_iter = cfg.max_iterations;
+    match cfg.solver {
+        SolverPreset::Accurate => {}
+        SolverPreset::Fast => {
+            s.tol_gap_abs = 1e-6;
+            s.tol_gap_rel = 1e-6;
+            s.tol_feas = 1e-6;
+            s.iterative_refinement_enable = false;
+        }
+        SolverPreset::Tight => {
+            s.tol_gap_abs = 1e-11;
+            s.tol_gap_rel = 1e-11;
+            s.tol_feas = 1e-11;
+            s.tol_ktratio = 1e-9;
+        }
+    }
+    s
+}
+
+impl Mpc {
+    /// Build the QP and its solver once.
+    pub fn new(model: &PointingModel, cfg: &ControllerConfig) -> Result<Self, MpcError> {
+        cfg.validate().map_err(|e| e.under("controller"))?;
+        let lqr = Lqr::new(model, cfg)?;
+        let s_x = SMatrix::<f64, 6, 1>::from_column_slice(&[
+            cfg.attitude_ref_arcsec * ARCSEC_RAD,
+            cfg.attitude_ref_arcsec * ARCSEC_RAD,
+            cfg.attitude_ref_arcsec * ARCSEC_RAD,
+            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
+            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
+            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
+        ]);
+        let layout = QpLayout::new(model, cfg.horizon, &cfg.q(), &cfg.r(), &lqr.p, cfg.torque_ref_nm, s_x);
+        let mut b = vec![0.0; layout.a.m];
+        layout.fill_b(&mut b, &SMatrix::zeros(), |_| Vector3::zeros(), cfg.torque_limit_nm);
+        let q = vec![0.0; layout.a.n];
+        let solver = DefaultSolver::new(&layout.p, &q, &layout.a, &b, &layout.cones, settings(cfg))
+            .map_err(|e| MpcError::Solver(format!("{e:?}")))?;
+        if !solver.is_data_update_allowed() {
+            return Err(MpcError::Solver("in-place data updates are not allowed (presolve or dropped zeros)".into()));
+        }
+        Ok(Self { layout, solver, lqr, b, limit_nm: cfg.torque_limit_nm, dt_s: model.dt_s, builds: 1, fallbacks: 0 })
+    }
+
+    /// How many times a clarabel solver was constructed (1 for the life of this controller).
+    pub fn solver_builds(&self) -> u32 {
+        self.builds
+    }
+
+    /// Ticks that fell back to LQR so far.
+    pub fn fallbacks(&self) -> u64 {
+        self.fallbacks
+    }
+
+    /// The LQR law used as terminal cost and fallback.
+    pub fn lqr(&self) -> &Lqr {
+        &self.lqr
+    }
+
+    /// Solve for this tick's command.
+    pub fn control(&mut self, inp: &ControlInput) -> MpcOutput {
+        let dt = self.dt_s;
+        self.layout.fill_b(&mut self.b, &inp.state(), |k| inp.disturbance_at(k, dt), self.limit_nm);
+        let updated = self.solver.update_b(&self.b).is_ok();
+        if updated {
+            self.solver.solve();
+        }
+        let sol = &self.solver.solution;
+        let status = match sol.status {
+            SolverStatus::Solved if updated => MpcStatus::Solved,
+            SolverStatus::AlmostSolved if updated => MpcStatus::AlmostSolved,
+            _ => MpcStatus::Fallback,
+        };
+        let torque = if status == MpcStatus::Fallback || sol.x.iter().take(3).any(|v| !v.is_finite()) {
+            self.fallbacks += 1;
+            self.lqr.control(inp)
+        } else {
+            let v0 = Vector3::new(sol.x[0], sol.x[1], sol.x[2]) * self.layout.s_u;
+            (v0 - inp.disturbance_at(0, dt)).map(|u| u.clamp(-self.limit_nm, self.limit_nm))
+        };
+        let status = if torque.iter().all(|v| v.is_finite()) { status } else { MpcStatus::Fallback };
+        MpcOutput { torque_b_nm: torque, iterations: sol.iterations, status }
+    }
+}

@@ -1,0 +1,42 @@
+//! DARE and discretisation against closed forms: the scalar Riccati
+//! equation's positive root, the DARE residual on the 6-state model, and
+//! the exact ZOH of a double integrator.
+
+use finepoint_controller::{solve_dare, ControllerConfig, Lqr, PointingModel};
+use nalgebra::{DMatrix, Matrix3, Vector3};
+
+#[test]
+fn scalar_dare_matches_quadratic_root() {
+    // x⁺ = a x + b u: b²P² + (r − a²r − qb²)P − qr = 0.
+    let (a, b, q, r) = (1.2, 0.5, 2.0, 0.3);
+    let p = solve_dare(&DMatrix::from_element(1, 1, a), &DMatrix::from_element(1, 1, b), &DMatrix::from_element(1, 1, q), &DMatrix::from_element(1, 1, r)).unwrap();
+    let (qa, qb, qc) = (b * b, r - a * a * r - q * b * b, -q * r);
+    let root = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+    assert!((p[(0, 0)] - root).abs() < 1e-12 * root);
+}
+
+#[test]
+fn zoh_of_double_integrator_is_exact() {
+    let j = Matrix3::from_diagonal(&Vector3::new(0.04, 0.08, 0.1));
+    let dt = 0.5;
+    let m = PointingModel::new(&j, dt);
+    for i in 0..3 {
+        assert!((m.a[(i, i)] - 1.0).abs() < 1e-15 && (m.a[(i, 3 + i)] - dt).abs() < 1e-15);
+        assert!((m.b[(i, i)] - 0.5 * dt * dt / j[(i, i)]).abs() < 1e-13);
+        assert!((m.b[(3 + i, i)] - dt / j[(i, i)]).abs() < 1e-13);
+    }
+}
+
+#[test]
+fn dare_residual_and_stable_closed_loop() {
+    let m = PointingModel::new(&Matrix3::from_diagonal(&Vector3::new(0.0417, 0.0833, 0.1083)), 1.0);
+    let cfg = ControllerConfig::default();
+    let lqr = Lqr::new(&m, &cfg).unwrap();
+    let (q, r, p) = (cfg.q(), cfg.r(), lqr.p);
+    let btp = m.b.transpose() * p;
+    let resid = q + m.a.transpose() * p * m.a - m.a.transpose() * p * m.b * (r + btp * m.b).try_inverse().unwrap() * btp * m.a - p;
+    assert!(resid.norm() < 1e-9 * p.norm(), "{}", resid.norm() / p.norm());
+    let acl = m.a - m.b * lqr.k;
+    let eig = acl.complex_eigenvalues();
+    assert!(eig.iter().all(|e| e.norm() < 1.0), "{eig}");
+}

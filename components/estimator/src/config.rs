@@ -1,0 +1,94 @@
+//! Filter tuning and the sensor noise models the filter assumes.
+
+use finepoint_plant::constants::ARCSEC_RAD;
+use finepoint_plant::validate::{non_negative, positive, ConfigError};
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Tuning of the MEKF (TOML `[estimator]`). Sensor noise comes from the
+/// sensor models ([`SensorModel`]); these are the process noises of the
+/// states no sensor defines, and the initial uncertainties.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MekfConfig {
+    /// White angular-acceleration noise on the rate state (unmodelled
+    /// dynamics), (rad/s)/√s. Default 1e-9.
+    pub rate_noise_rad_s_per_rts: f64,
+    /// Random-walk density of the torque state itself, N·m/√s. Default 1e-11.
+    pub torque_noise_nm_per_rts: f64,
+    /// Random-walk density of the torque rate, (N·m/s)/√s. Default 1e-12,
+    /// i.e. q = 1e-24 (N·m)²/s³, sized from the disturbance spectrum
+    /// (≈0.2 µN·m at 2 f_orb has τ̈ ≈ 1e-12 N·m/s²).
+    pub torque_rate_noise_nm_s_per_rts: f64,
+    /// Initial 1σ of the gyro bias, °/h (default 0.2: twice the 0.1 °/h spec).
+    pub initial_bias_sigma_deg_h: f64,
+    /// Initial 1σ of the external torque, N·m (default 1e-6).
+    pub initial_torque_sigma_nm: f64,
+    /// Initial 1σ of the torque rate, N·m/s (default 1e-9).
+    pub initial_torque_rate_sigma_nm_s: f64,
+    /// RK4 sub-steps of the nominal-state propagation per period (default 10).
+    pub propagation_substeps: u32,
+}
+
+impl Default for MekfConfig {
+    fn default() -> Self {
+        Self {
+            rate_noise_rad_s_per_rts: 1e-9,
+            torque_noise_nm_per_rts: 1e-11,
+            torque_rate_noise_nm_s_per_rts: 1e-12,
+            initial_bias_sigma_deg_h: 0.2,
+            initial_torque_sigma_nm: 1e-6,
+            initial_torque_rate_sigma_nm_s: 1e-9,
+            propagation_substeps: 10,
+        }
+    }
+}
+
+impl MekfConfig {
+    /// Reject negative or non-finite tuning values.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        non_negative("rate_noise_rad_s_per_rts", self.rate_noise_rad_s_per_rts)?;
+        non_negative("torque_noise_nm_per_rts", self.torque_noise_nm_per_rts)?;
+        non_negative("torque_rate_noise_nm_s_per_rts", self.torque_rate_noise_nm_s_per_rts)?;
+        positive("initial_bias_sigma_deg_h", self.initial_bias_sigma_deg_h)?;
+        positive("initial_torque_sigma_nm", self.initial_torque_sigma_nm)?;
+        positive("initial_torque_rate_sigma_nm_s", self.initial_torque_rate_sigma_nm_s)?;
+        if !(1..=1000).contains(&self.propagation_substeps) {
+            return Err(ConfigError::new("propagation_substeps", self.propagation_substeps, "an integer in 1..=1000"));
+        }
+        Ok(())
+    }
+}
+
+/// What the filter knows of the spacecraft and its sensors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorModel {
+    /// Inertia, body frame, kg·m².
+    pub inertia_b_kg_m2: Matrix3<f64>,
+    /// Gyro angle random walk σ_v, rad/√s.
+    pub gyro_sigma_v: f64,
+    /// Gyro rate random walk σ_u, rad/s^1.5.
+    pub gyro_sigma_u: f64,
+    /// Star tracker noise covariance in body axes, rad².
+    pub star_tracker_cov_b: Matrix3<f64>,
+    /// Telescope per-axis 1σ, rad.
+    pub telescope_sigma_rad: f64,
+    /// Guide star unit direction, inertial frame.
+    pub guide_star_n: Vector3<f64>,
+}
+
+impl SensorModel {
+    /// The PHYSICS.md defaults: navigation gyro, 10″/10″/60″ tracker along
+    /// −z, 0.5″ telescope, for the given inertia and guide star.
+    pub fn paper_default(inertia_b_kg_m2: Matrix3<f64>, guide_star_n: Vector3<f64>) -> Self {
+        let c = (10.0 * ARCSEC_RAD).powi(2);
+        Self {
+            inertia_b_kg_m2,
+            gyro_sigma_v: 0.0035 * std::f64::consts::PI / 180.0 / 60.0,
+            gyro_sigma_u: 3.16e-10,
+            star_tracker_cov_b: Matrix3::from_diagonal(&Vector3::new(c, c, (60.0 * ARCSEC_RAD).powi(2))),
+            telescope_sigma_rad: 0.5 * ARCSEC_RAD,
+            guide_star_n: guide_star_n.normalize(),
+        }
+    }
+}

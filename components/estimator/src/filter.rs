@@ -1,0 +1,225 @@
+//! The MEKF state, its propagation and its initialisation.
+
+use crate::config::{MekfConfig, SensorModel};
+use crate::model::{discretize, error_dynamics, N};
+use crate::update::{measurement_update, Row};
+use finepoint_plant::attitude::{AttitudeState, RigidBody};
+use finepoint_plant::validate::{positive, ConfigError};
+use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
+
+/// Why a filter step failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EstimatorError {
+    /// A configuration value is invalid.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// The innovation covariance was not positive definite.
+    #[error("innovation covariance is not positive definite at step {step}")]
+    Singular {
+        /// Filter step count.
+        step: u64,
+    },
+    /// A measurement or the state became non-finite.
+    #[error("non-finite {what} at step {step}")]
+    NonFinite {
+        /// What was not finite.
+        what: &'static str,
+        /// Filter step count.
+        step: u64,
+    },
+}
+
+/// One tick's measurements; `None` means "not available this tick".
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurements {
+    /// Gyro rate, body frame, rad/s.
+    pub gyro_rad_s: Option<Vector3<f64>>,
+    /// Star tracker attitude q̃_bn.
+    pub star_tracker_q_bn: Option<UnitQuaternion<f64>>,
+    /// Telescope line-of-sight angles, rad (`None` when flagged invalid).
+    pub telescope_los_rad: Option<[f64; 2]>,
+    /// Torque applied over the period that just ended, body frame, N·m.
+    pub applied_torque_b_nm: Vector3<f64>,
+}
+
+/// The estimate after a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateEstimate {
+    /// Attitude q̂_bn.
+    pub q_bn: UnitQuaternion<f64>,
+    /// Body rate, rad/s.
+    pub omega_b_rad_s: Vector3<f64>,
+    /// Gyro bias, rad/s.
+    pub gyro_bias_rad_s: Vector3<f64>,
+    /// External torque, N·m.
+    pub torque_b_nm: Vector3<f64>,
+    /// External torque rate, N·m/s.
+    pub torque_rate_b_nm_s: Vector3<f64>,
+}
+
+/// The filter.
+#[derive(Debug, Clone)]
+pub struct Mekf {
+    model: SensorModel,
+    cfg: MekfConfig,
+    body: RigidBody,
+    inertia_inv: Matrix3<f64>,
+    dt_s: f64,
+    x: StateEstimate,
+    p: SMatrix<f64, N, N>,
+    initialised: bool,
+    steps: u64,
+}
+
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+impl Mekf {
+    /// A filter for sensors `model`, tuning `cfg`, stepped every `dt_s` seconds.
+    pub fn new(model: SensorModel, cfg: MekfConfig, dt_s: f64) -> Result<Self, EstimatorError> {
+        cfg.validate().map_err(|e| e.under("estimator"))?;
+        positive("control_period_s", dt_s)?;
+        let body = RigidBody::new(model.inertia_b_kg_m2)
+            .map_err(|_| ConfigError::new("spacecraft.inertia", "matrix", "symmetric positive definite"))?;
+        let inertia_inv = model.inertia_b_kg_m2.try_inverse().expect("positive definite inertia inverts");
+        let x = StateEstimate {
+            q_bn: UnitQuaternion::identity(),
+            omega_b_rad_s: Vector3::zeros(),
+            gyro_bias_rad_s: Vector3::zeros(),
+            torque_b_nm: Vector3::zeros(),
+            torque_rate_b_nm_s: Vector3::zeros(),
+        };
+        Ok(Self { model, cfg, body, inertia_inv, dt_s, x, p: SMatrix::zeros(), initialised: false, steps: 0 })
+    }
+
+    /// Whether the first measurements have initialised the filter.
+    pub fn is_initialised(&self) -> bool {
+        self.initialised
+    }
+
+    /// The current estimate.
+    pub fn estimate(&self) -> &StateEstimate {
+        &self.x
+    }
+
+    /// The error-state covariance over [δθ, δω, δb, δτ, δτ̇].
+    pub fn covariance(&self) -> &SMatrix<f64, N, N> {
+        &self.p
+    }
+
+    /// The sensor model the filter assumes.
+    pub fn model(&self) -> &SensorModel {
+        &self.model
+    }
+
+    fn gyro_var(&self) -> f64 {
+        let m = &self.model;
+        m.gyro_sigma_v.powi(2) / self.dt_s + m.gyro_sigma_u.powi(2) * self.dt_s / 12.0
+    }
+
+    /// Initialise from the first star-tracker and gyro sample (bias, torque
+    /// and its rate start at zero with their configured uncertainty).
+    fn initialise(&mut self, m: &Measurements) -> bool {
+        let (Some(q), Some(w)) = (m.star_tracker_q_bn, m.gyro_rad_s) else { return false };
+        let sb2 = (self.cfg.initial_bias_sigma_deg_h.to_radians() / 3600.0).powi(2);
+        self.x.q_bn = q;
+        self.x.omega_b_rad_s = w;
+        let mut p = SMatrix::<f64, N, N>::zeros();
+        p.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.model.star_tracker_cov_b);
+        for i in 0..3 {
+            // ω̂ = ω̃ − b̂ with b̂ = 0: δω = −b − noise, δb = b.
+            p[(3 + i, 3 + i)] = self.gyro_var() + sb2;
+            p[(6 + i, 6 + i)] = sb2;
+            p[(3 + i, 6 + i)] = -sb2;
+            p[(6 + i, 3 + i)] = -sb2;
+            p[(9 + i, 9 + i)] = self.cfg.initial_torque_sigma_nm.powi(2);
+            p[(12 + i, 12 + i)] = self.cfg.initial_torque_rate_sigma_nm_s.powi(2);
+        }
+        self.p = p;
+        self.initialised = true;
+        true
+    }
+
+    /// Propagate the nominal state and covariance over one period with the
+    /// applied torque held.
+    fn propagate(&mut self, applied_b_nm: &Vector3<f64>) {
+        let (f, qc) = error_dynamics(
+            &self.model.inertia_b_kg_m2,
+            &self.inertia_inv,
+            &self.x.omega_b_rad_s,
+            [
+                0.0,
+                self.cfg.rate_noise_rad_s_per_rts.powi(2),
+                self.model.gyro_sigma_u.powi(2),
+                self.cfg.torque_noise_nm_per_rts.powi(2),
+                self.cfg.torque_rate_noise_nm_s_per_rts.powi(2),
+            ],
+        );
+        let (phi, qd) = discretize(&f, &qc, self.dt_s);
+        let n = self.cfg.propagation_substeps as usize;
+        let h = self.dt_s / n as f64;
+        let mut s = AttitudeState { q_bn: self.x.q_bn, omega_b_rad_s: self.x.omega_b_rad_s };
+        for i in 0..n {
+            // The torque ramp evaluated at the sub-step's midpoint.
+            let t_mid = (i as f64 + 0.5) * h;
+            let tau = applied_b_nm + self.x.torque_b_nm + self.x.torque_rate_b_nm_s * t_mid;
+            s = self.body.step(&s, &tau, h);
+        }
+        self.x.q_bn = s.q_bn;
+        self.x.omega_b_rad_s = s.omega_b_rad_s;
+        self.x.torque_b_nm += self.x.torque_rate_b_nm_s * self.dt_s;
+        self.p = phi * self.p * phi.transpose() + qd;
+        self.p = 0.5 * (self.p + self.p.transpose());
+    }
+
+    /// One filter step: propagate from the previous tick (unless this is the
+    /// first), then fuse every available measurement.
+    pub fn step(&mut self, m: &Measurements) -> Result<&StateEstimate, EstimatorError> {
+        self.steps += 1;
+        let step = self.steps;
+        if !finite(m.applied_torque_b_nm.as_slice()) {
+            return Err(EstimatorError::NonFinite { what: "applied torque", step });
+        }
+        let mut rows: Vec<Row> = Vec::with_capacity(3);
+        if !self.initialised {
+            if !self.initialise(m) {
+                return Ok(&self.x);
+            }
+            // The gyro and star tracker set the initial state; only the
+            // telescope is new information now.
+        } else {
+            self.propagate(&m.applied_torque_b_nm);
+            if let Some(w) = m.gyro_rad_s {
+                rows.push(Row::gyro(&self.x, &w, self.gyro_var()));
+            }
+            if let Some(q) = m.star_tracker_q_bn {
+                rows.push(Row::star_tracker(&self.x, &q, &self.model.star_tracker_cov_b));
+            }
+        }
+        if let Some(los) = m.telescope_los_rad {
+            rows.push(Row::telescope(&self.x, &self.model.guide_star_n, los, self.model.telescope_sigma_rad));
+        }
+        if rows.iter().any(|r| !finite(r.residual.as_slice())) {
+            return Err(EstimatorError::NonFinite { what: "measurement", step });
+        }
+        if !rows.is_empty() {
+            let dx = measurement_update(&mut self.p, &rows).ok_or(EstimatorError::Singular { step })?;
+            self.reset(&dx);
+        }
+        if !finite(self.p.as_slice()) || !finite(self.x.q_bn.coords.as_slice()) {
+            return Err(EstimatorError::NonFinite { what: "state", step });
+        }
+        Ok(&self.x)
+    }
+
+    /// Move the error estimate into the nominal state.
+    fn reset(&mut self, dx: &SMatrix<f64, N, 1>) {
+        let dtheta = Vector3::new(dx[0], dx[1], dx[2]);
+        self.x.q_bn = self.x.q_bn * UnitQuaternion::from_scaled_axis(dtheta);
+        self.x.omega_b_rad_s += Vector3::new(dx[3], dx[4], dx[5]);
+        self.x.gyro_bias_rad_s += Vector3::new(dx[6], dx[7], dx[8]);
+        self.x.torque_b_nm += Vector3::new(dx[9], dx[10], dx[11]);
+        self.x.torque_rate_b_nm_s += Vector3::new(dx[12], dx[13], dx[14]);
+    }
+}

@@ -46,7 +46,7 @@ fn large_single_axis_error_saturates_exactly_on_that_axis() {
     assert!(out.torque_b_nm.x.abs() < 1e-9 * cfg.torque_limit_nm && out.torque_b_nm.z.abs() < 1e-9 * cfg.torque_limit_nm);
     // A disturbance shifts the box: the command still respects |u| ≤ limit.
     let out = mpc.control(&ControlInput { torque_hat_b_nm: Vector3::new(0.0, -1e-4, 0.0), ..inp });
-    assert!((out.torque_b_nm.y + cfg.torque_limit_nm).abs() < 1e-9 * cfg.torque_limit_nm);
+    assert!((out.torque_b_nm.y + cfg.torque_limit_nm).abs() < 1e-9 * cfg.torque_limit_nm, "{}", out.torque_b_nm);
 }
 
 #[test]

@@ -111,9 +111,9 @@ impl QpLayout {
         for k in 0..n {
             let d = disturbance(k);
             for i in 0..3 {
-                // −limit ≤ v − d ≤ limit, in units of s_u.
-                b[nx + 6 * k + i] = (limit_nm - d[i]) / self.s_u;
-                b[nx + 6 * k + 3 + i] = (limit_nm + d[i]) / self.s_u;
+                // u = v − d and −limit ≤ u ≤ limit, in units of s_u.
+                b[nx + 6 * k + i] = (limit_nm + d[i]) / self.s_u;
+                b[nx + 6 * k + 3 + i] = (limit_nm - d[i]) / self.s_u;
             }
         }
     }

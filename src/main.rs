@@ -1,7 +1,7 @@
 //! The finepoint command line: argument parsing and dispatch, nothing else.
 
 use clap::{Args, Parser, Subcommand};
-use finepoint_runtime::commands::{disturbances, sensing};
+use finepoint_runtime::commands::{disturbances, run, sensing};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -16,10 +16,33 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Run a closed-loop scenario (plant, sensors, MEKF, MPC/LQR) and report pointing
+    Run(RunArgs),
     /// Photon- and detector-noise sensing budget of the telescope guide-star sensor
     Sensing(SensingArgs),
     /// Monte Carlo spectrum of the environmental disturbance torques
     Disturbances(DisturbancesArgs),
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum TransportArg {
+    /// Threads and in-process channels
+    Inproc,
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// Scenario file (TOML), e.g. configs/paper-demo.toml
+    scenario: PathBuf,
+    /// How estimator and controller are connected
+    #[arg(long, value_enum, default_value = "inproc")]
+    transport: TransportArg,
+    /// Output directory (default out/<scenario name>)
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Print summary.json to stdout instead of the text summary
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Debug, Args)]
@@ -77,6 +100,14 @@ struct DisturbancesArgs {
 
 fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Run(a) => run::run(&run::RunRequest {
+            scenario: a.scenario,
+            transport: match a.transport {
+                TransportArg::Inproc => run::Transport::Inproc,
+            },
+            out: a.out,
+            json: a.json,
+        })?,
         Command::Sensing(a) => sensing::run(&sensing::SensingRequest {
             aperture_mm: a.aperture_mm,
             mag: a.mag,

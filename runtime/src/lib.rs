@@ -11,9 +11,15 @@
 
 pub mod commands;
 pub mod disturbance_campaign;
+pub mod nodes;
 pub mod output;
+pub mod plant_sim;
 pub mod plot;
 pub mod progress;
+pub mod run_report;
+pub mod scenario;
+pub mod scheduler;
 pub mod seeds;
 pub mod sensing_report;
 pub mod spectrum;
+pub mod transport;

@@ -93,6 +93,26 @@ fn plot_err(path: &std::path::Path, e: impl std::fmt::Display) -> OutputError {
     OutputError::Plot { path: path.to_path_buf(), message: e.to_string() }
 }
 
+type SvgArea<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+type SvgResult = Result<(), DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>>;
+
+/// Draw into an SVG string of `size` pixels and write it atomically as `name`.
+fn render_svg(
+    out: &OutputDir,
+    name: &str,
+    size: (u32, u32),
+    draw: impl FnOnce(&SvgArea<'_>) -> SvgResult,
+) -> Result<PathBuf, OutputError> {
+    let path = out.path(name);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw(&root).map_err(|e| plot_err(&path, e))?;
+        root.present().map_err(|e| plot_err(&path, e))?;
+    }
+    out.write_bytes(name, svg.as_bytes())
+}
+
 fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite() && *v > 0.0)
@@ -103,14 +123,7 @@ fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 impl LogLogChart {
     /// Render to `name` (SVG) inside `out`.
     pub fn write(&self, out: &OutputDir, name: &str) -> Result<PathBuf, OutputError> {
-        let path = out.path(name);
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, (960, 620)).into_drawing_area();
-            self.draw(&root).map_err(|e| plot_err(&path, e))?;
-            root.present().map_err(|e| plot_err(&path, e))?;
-        }
-        out.write_bytes(name, svg.as_bytes())
+        render_svg(out, name, (960, 620), |root| self.draw(root))
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
@@ -168,6 +181,59 @@ impl LogLogChart {
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;
+        Ok(())
+    }
+}
+
+/// A square scatter plot with linear axes and a reference circle at the origin.
+#[derive(Debug, Clone, Default)]
+pub struct ScatterChart {
+    /// Title.
+    pub title: String,
+    /// X axis description.
+    pub x_label: String,
+    /// Y axis description.
+    pub y_label: String,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Radius of the reference circle.
+    pub circle_radius: f64,
+    /// Its label.
+    pub circle_label: String,
+}
+
+impl ScatterChart {
+    /// Render to `name` (SVG) inside `out`.
+    pub fn write(&self, out: &OutputDir, name: &str) -> Result<PathBuf, OutputError> {
+        render_svg(out, name, (720, 720), |root| self.draw(root))
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        // Symmetric axes: the circle, or the 99th-percentile point if larger.
+        let mut r: Vec<f64> = self.points.iter().map(|(x, y)| x.hypot(*y)).filter(|v| v.is_finite()).collect();
+        r.sort_by(f64::total_cmp);
+        let p99 = r.get(r.len().saturating_sub(1).min(r.len() * 99 / 100)).copied().unwrap_or(0.0);
+        let lim = (self.circle_radius * 1.5).max(p99 * 1.1);
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-lim..lim, -lim..lim)?;
+        chart.configure_mesh().x_desc(&self.x_label).y_desc(&self.y_label).draw()?;
+        let pts = self.points.iter().copied().filter(|(x, y)| x.abs() <= lim && y.abs() <= lim);
+        chart.draw_series(pts.map(|p| Circle::new(p, 2, PALETTE[0].mix(0.6).filled())))?;
+        let circle: Vec<(f64, f64)> = (0..=360)
+            .map(|d| f64::from(d).to_radians())
+            .map(|a| (self.circle_radius * a.cos(), self.circle_radius * a.sin()))
+            .collect();
+        chart.draw_series(LineSeries::new(circle, PALETTE[1].stroke_width(2)))?;
+        chart.draw_series(std::iter::once(Text::new(
+            self.circle_label.clone(),
+            (self.circle_radius * 0.72, self.circle_radius * 0.75),
+            ("sans-serif", 16).into_font(),
+        )))?;
         Ok(())
     }
 }

@@ -58,7 +58,7 @@ impl Default for ControllerConfig {
             kind: ControllerKind::Mpc,
             horizon: 20,
             attitude_ref_arcsec: 0.1,
-            rate_ref_arcsec_s: 0.1,
+            rate_ref_arcsec_s: 1.0,
             torque_ref_nm: 1e-6,
             torque_limit_nm: finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM,
             solver: SolverPreset::Accurate,

@@ -22,7 +22,12 @@ pub struct ControlInput {
 impl ControlInput {
     /// An attitude error with no rate and no disturbance.
     pub fn at_rest(theta_err_rad: Vector3<f64>) -> Self {
-        Self { theta_err_rad, omega_b_rad_s: Vector3::zeros(), torque_hat_b_nm: Vector3::zeros(), torque_rate_hat_b_nm_s: Vector3::zeros() }
+        Self {
+            theta_err_rad,
+            omega_b_rad_s: Vector3::zeros(),
+            torque_hat_b_nm: Vector3::zeros(),
+            torque_rate_hat_b_nm_s: Vector3::zeros(),
+        }
     }
 
     /// The state x = [θ_err, ω].
@@ -56,9 +61,19 @@ impl Lqr {
     }
 
     /// Solve the DARE for explicit Q, R.
-    pub fn with_weights(model: &PointingModel, q: &SMatrix<f64, 6, 6>, r: &Matrix3<f64>, limit_nm: f64) -> Result<Self, DareError> {
+    pub fn with_weights(
+        model: &PointingModel,
+        q: &SMatrix<f64, 6, 6>,
+        r: &Matrix3<f64>,
+        limit_nm: f64,
+    ) -> Result<Self, DareError> {
         let d = |m: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, m);
-        let p = solve_dare(&d(model.a.as_slice(), 6, 6), &d(model.b.as_slice(), 6, 3), &d(q.as_slice(), 6, 6), &d(r.as_slice(), 3, 3))?;
+        let p = solve_dare(
+            &d(model.a.as_slice(), 6, 6),
+            &d(model.b.as_slice(), 6, 3),
+            &d(q.as_slice(), 6, 6),
+            &d(r.as_slice(), 3, 3),
+        )?;
         let p = SMatrix::<f64, 6, 6>::from_column_slice(p.as_slice());
         let bt_p = model.b.transpose() * p;
         let k = (r + bt_p * model.b).try_inverse().ok_or(DareError::Singular)? * bt_p * model.a;

@@ -9,7 +9,13 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 fn scalar_dare_matches_quadratic_root() {
     // x⁺ = a x + b u: b²P² + (r − a²r − qb²)P − qr = 0.
     let (a, b, q, r) = (1.2, 0.5, 2.0, 0.3);
-    let p = solve_dare(&DMatrix::from_element(1, 1, a), &DMatrix::from_element(1, 1, b), &DMatrix::from_element(1, 1, q), &DMatrix::from_element(1, 1, r)).unwrap();
+    let p = solve_dare(
+        &DMatrix::from_element(1, 1, a),
+        &DMatrix::from_element(1, 1, b),
+        &DMatrix::from_element(1, 1, q),
+        &DMatrix::from_element(1, 1, r),
+    )
+    .unwrap();
     let (qa, qb, qc) = (b * b, r - a * a * r - q * b * b, -q * r);
     let root = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
     assert!((p[(0, 0)] - root).abs() < 1e-12 * root);
@@ -34,7 +40,8 @@ fn dare_residual_and_stable_closed_loop() {
     let lqr = Lqr::new(&m, &cfg).unwrap();
     let (q, r, p) = (cfg.q(), cfg.r(), lqr.p);
     let btp = m.b.transpose() * p;
-    let resid = q + m.a.transpose() * p * m.a - m.a.transpose() * p * m.b * (r + btp * m.b).try_inverse().unwrap() * btp * m.a - p;
+    let resid =
+        q + m.a.transpose() * p * m.a - m.a.transpose() * p * m.b * (r + btp * m.b).try_inverse().unwrap() * btp * m.a - p;
     assert!(resid.norm() < 1e-9 * p.norm(), "{}", resid.norm() / p.norm());
     let acl = m.a - m.b * lqr.k;
     let eig = acl.complex_eigenvalues();

@@ -17,7 +17,12 @@ fn unconstrained_mpc_equals_lqr() {
     let mut mpc = Mpc::new(&model(), &cfg).unwrap();
     for (theta, omega, tau, taud) in [
         (Vector3::new(1.0, -0.5, 0.3), Vector3::new(0.02, 0.01, -0.03), Vector3::zeros(), Vector3::zeros()),
-        (Vector3::new(-0.2, 0.4, 0.1), Vector3::new(0.0, -0.05, 0.01), Vector3::new(1e-7, -2e-7, 5e-8), Vector3::new(1e-10, 0.0, -2e-10)),
+        (
+            Vector3::new(-0.2, 0.4, 0.1),
+            Vector3::new(0.0, -0.05, 0.01),
+            Vector3::new(1e-7, -2e-7, 5e-8),
+            Vector3::new(1e-10, 0.0, -2e-10),
+        ),
     ] {
         let inp = ControlInput {
             theta_err_rad: theta * ARCSEC_RAD,

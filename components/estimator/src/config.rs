@@ -35,7 +35,7 @@ impl Default for MekfConfig {
         Self {
             rate_noise_rad_s_per_rts: 1e-9,
             torque_noise_nm_per_rts: 1e-11,
-            torque_rate_noise_nm_s_per_rts: 1e-12,
+            torque_rate_noise_nm_s_per_rts: 3e-12,
             initial_bias_sigma_deg_h: 0.2,
             initial_torque_sigma_nm: 1e-6,
             initial_torque_rate_sigma_nm_s: 1e-9,

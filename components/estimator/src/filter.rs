@@ -216,7 +216,7 @@ impl Mekf {
     /// Move the error estimate into the nominal state.
     fn reset(&mut self, dx: &SMatrix<f64, N, 1>) {
         let dtheta = Vector3::new(dx[0], dx[1], dx[2]);
-        self.x.q_bn = self.x.q_bn * UnitQuaternion::from_scaled_axis(dtheta);
+        self.x.q_bn *= UnitQuaternion::from_scaled_axis(dtheta);
         self.x.omega_b_rad_s += Vector3::new(dx[3], dx[4], dx[5]);
         self.x.gyro_bias_rad_s += Vector3::new(dx[6], dx[7], dx[8]);
         self.x.torque_b_nm += Vector3::new(dx[9], dx[10], dx[11]);

@@ -102,6 +102,10 @@ pub struct Estimate {
     pub tick: u64,
     /// Simulation time t_k, ns.
     pub t_ns: u64,
+    /// 1 once the filter is initialised (its estimate is usable), else 0.
+    pub valid: u32,
+    /// Padding (always 0).
+    pub reserved: u32,
     /// Estimated attitude q̂_bn, scalar-first.
     pub q_bn: [f64; 4],
     /// Estimated body rate, rad/s.
@@ -125,6 +129,8 @@ impl Default for Estimate {
         Self {
             tick: 0,
             t_ns: 0,
+            valid: 0,
+            reserved: 0,
             q_bn: [1.0, 0.0, 0.0, 0.0],
             omega_b_rad_s: [0.0; 3],
             gyro_bias_rad_s: [0.0; 3],
@@ -141,6 +147,7 @@ impl Deterministic for Estimate {
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
         out.extend_from_slice(&self.t_ns.to_le_bytes());
+        out.extend_from_slice(&self.valid.to_le_bytes());
         put_f64s(out, &self.q_bn);
         put_f64s(out, &self.omega_b_rad_s);
         put_f64s(out, &self.gyro_bias_rad_s);

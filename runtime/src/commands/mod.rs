@@ -2,6 +2,7 @@
 //! the human summary. `src/main.rs` only parses arguments and dispatches here.
 
 pub mod disturbances;
+pub mod run;
 pub mod sensing;
 
 /// Why a command failed; every message says what to change.
@@ -19,4 +20,10 @@ pub enum CommandError {
     /// A sweep failed.
     #[error(transparent)]
     Sweep(#[from] crate::sensing_report::SweepError),
+    /// The scenario could not be loaded.
+    #[error(transparent)]
+    Scenario(#[from] crate::scenario::ScenarioError),
+    /// The run failed.
+    #[error("run failed: {0}")]
+    Run(#[from] crate::scheduler::RunError),
 }

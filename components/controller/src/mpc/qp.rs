@@ -65,7 +65,7 @@ impl QpLayout {
         let (nu, nx) = (3 * n, 6 * n);
         let nvar = nu + nx;
         let xcol = |k: usize| nu + 6 * (k - 1); // column of x′_k, k ≥ 1
-        // Cost.
+                                                // Cost.
         let mut pt = (Vec::new(), Vec::new(), Vec::new());
         let r_s: SMatrix<f64, 3, 3> = r * (s_u * s_u);
         let q_s = s * q * s;

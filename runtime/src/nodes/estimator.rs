@@ -1,0 +1,78 @@
+//! The estimator node: SensorSample → MEKF step → Estimate.
+
+use crate::scenario::Scenario;
+use finepoint_estimator::{EstimatorError, Measurements, Mekf, SensorModel};
+use finepoint_msgs::{Estimate, SensorSample};
+use finepoint_plant::frames::{quat_from_wxyz, quat_to_wxyz};
+use finepoint_plant::validate::ConfigError;
+use finepoint_sensors::gyro::Gyro;
+use finepoint_sensors::star_tracker::StarTracker;
+use finepoint_sensors::telescope::Telescope;
+use nalgebra::Vector3;
+use std::time::Instant;
+
+/// What the flight estimator knows: the nominal spacecraft and the sensor specs.
+pub fn sensor_model(scn: &Scenario) -> Result<SensorModel, ConfigError> {
+    let sc = scn.spacecraft.build()?;
+    let gyro = Gyro::new(&scn.gyro)?;
+    let st = StarTracker::new(&scn.star_tracker)?;
+    let tel = Telescope::new(&scn.telescope, &scn.sensing_budget, 1.0 / scn.clock.period_s)?;
+    Ok(SensorModel {
+        inertia_b_kg_m2: sc.inertia_b_kg_m2,
+        gyro_sigma_v: gyro.sigma_v(),
+        gyro_sigma_u: gyro.sigma_u(),
+        star_tracker_cov_b: st.covariance_b(),
+        telescope_sigma_rad: tel.sigma_rad(),
+        guide_star_n: scn.target.direction_n(),
+    })
+}
+
+/// The estimator node.
+pub struct EstimatorNode {
+    mekf: Mekf,
+}
+
+impl EstimatorNode {
+    /// Build from a scenario.
+    pub fn from_scenario(scn: &Scenario) -> Result<Self, EstimatorError> {
+        Ok(Self { mekf: Mekf::new(sensor_model(scn)?, scn.estimator.clone(), scn.clock.period_s)? })
+    }
+
+    /// The filter inside.
+    pub fn filter(&self) -> &Mekf {
+        &self.mekf
+    }
+
+    /// One tick.
+    pub fn handle(&mut self, s: &SensorSample) -> Result<Estimate, EstimatorError> {
+        let start = Instant::now();
+        let m = Measurements {
+            gyro_rad_s: Some(Vector3::from(s.gyro_rad_s)),
+            star_tracker_q_bn: (s.star_tracker_valid != 0).then(|| quat_from_wxyz(s.star_tracker_q_bn)),
+            telescope_los_rad: (s.telescope_valid != 0).then_some(s.telescope_los_rad),
+            applied_torque_b_nm: Vector3::from(s.applied_torque_b_nm),
+        };
+        let x = *self.mekf.step(&m)?;
+        let mut cov = [0.0; finepoint_msgs::ERROR_STATES * finepoint_msgs::ERROR_STATES];
+        let p = self.mekf.covariance();
+        for i in 0..15 {
+            for j in 0..15 {
+                cov[15 * i + j] = p[(i, j)];
+            }
+        }
+        Ok(Estimate {
+            tick: s.tick,
+            t_ns: s.t_ns,
+            valid: u32::from(self.mekf.is_initialised()),
+            reserved: 0,
+            q_bn: quat_to_wxyz(&x.q_bn),
+            omega_b_rad_s: x.omega_b_rad_s.into(),
+            gyro_bias_rad_s: x.gyro_bias_rad_s.into(),
+            torque_b_nm: x.torque_b_nm.into(),
+            torque_rate_b_nm_s: x.torque_rate_b_nm_s.into(),
+            covariance: cov,
+            compute_ns: start.elapsed().as_nanos() as u64,
+            publish_mono_ns: 0,
+        })
+    }
+}

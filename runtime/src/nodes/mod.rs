@@ -1,0 +1,15 @@
+//! The estimator and controller as nodes: each turns its input message into
+//! its output message with the component inside, the same code whichever
+//! transport carries the messages. A message with `tick == STOP_TICK` asks
+//! a node to forward it and stop.
+
+mod controller;
+mod estimator;
+mod run_loop;
+
+pub use controller::ControllerNode;
+pub use estimator::{sensor_model, EstimatorNode};
+pub use run_loop::{run_node, NodeError, Ticked};
+
+/// The tick value that means "shut down".
+pub const STOP_TICK: u64 = u64::MAX;

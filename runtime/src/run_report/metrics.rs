@@ -1,0 +1,65 @@
+//! Per-tick pointing and knowledge metrics from truth and estimate.
+
+use crate::scheduler::TickRecord;
+use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
+use finepoint_sensors::telescope::los_angles_rad;
+use nalgebra::{SMatrix, UnitQuaternion, Vector3};
+
+/// Metrics of one tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TickMetrics {
+    /// True attitude error relative to the target, body frame, rad.
+    pub attitude_err_true_rad: Vector3<f64>,
+    /// Estimated attitude error relative to the target, rad.
+    pub attitude_err_est_rad: Vector3<f64>,
+    /// True line-of-sight error (boresight to target), rad.
+    pub los_err_rad: f64,
+    /// True line-of-sight angles [about z, about −y] of the target, rad.
+    pub los_angles_rad: [f64; 2],
+    /// Knowledge error: true attitude relative to the estimate, body frame, rad.
+    pub knowledge_err_rad: Vector3<f64>,
+    /// Normalised estimation error squared over the 15 error states.
+    pub nees: f64,
+    /// NEES of the attitude block alone.
+    pub nees_attitude: f64,
+}
+
+/// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for τ̇).
+pub fn tick_metrics(
+    r: &TickRecord,
+    q_target: &UnitQuaternion<f64>,
+    target_n: &Vector3<f64>,
+    prev_disturbance: Option<Vector3<f64>>,
+    dt_s: f64,
+) -> TickMetrics {
+    let q_est = quat_from_wxyz(r.estimate.q_bn);
+    let s_b = r.truth.q_bn.inverse_transform_vector(target_n);
+    let los_err_rad = (s_b.y.hypot(s_b.z)).atan2(s_b.x);
+    let dtheta = attitude_error_rad(&q_est, &r.truth.q_bn);
+    let tau_rate = prev_disturbance.map(|p| (r.truth.disturbance_b_nm - p) / dt_s).unwrap_or_default();
+    let est = &r.estimate;
+    let blocks = [
+        dtheta,
+        r.truth.omega_b_rad_s - Vector3::from(est.omega_b_rad_s),
+        r.truth.gyro_bias_rad_s - Vector3::from(est.gyro_bias_rad_s),
+        r.truth.disturbance_b_nm - Vector3::from(est.torque_b_nm),
+        tau_rate - Vector3::from(est.torque_rate_b_nm_s),
+    ];
+    let mut e = SMatrix::<f64, 15, 1>::zeros();
+    for (b, v) in blocks.iter().enumerate() {
+        e.fixed_rows_mut::<3>(3 * b).copy_from(v);
+    }
+    let p = SMatrix::<f64, 15, 15>::from_row_slice(&est.covariance);
+    let nees = p.cholesky().map(|c| e.dot(&c.solve(&e))).unwrap_or(f64::NAN);
+    let pa = p.fixed_view::<3, 3>(0, 0).into_owned();
+    let nees_attitude = pa.cholesky().map(|c| dtheta.dot(&c.solve(&dtheta))).unwrap_or(f64::NAN);
+    TickMetrics {
+        attitude_err_true_rad: attitude_error_rad(q_target, &r.truth.q_bn),
+        attitude_err_est_rad: attitude_error_rad(q_target, &q_est),
+        los_err_rad,
+        los_angles_rad: los_angles_rad(&s_b),
+        knowledge_err_rad: dtheta,
+        nees,
+        nees_attitude,
+    }
+}

@@ -1,0 +1,241 @@
+//! The scenario's typed structure.
+
+use finepoint_controller::ControllerConfig;
+use finepoint_estimator::MekfConfig;
+use finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM;
+use finepoint_plant::orbit::KeplerElements;
+use finepoint_plant::spacecraft::SpacecraftConfig;
+use finepoint_plant::time::Epoch;
+use finepoint_plant::validate::{in_range, positive, ConfigError};
+use finepoint_sensors::budget::SensingBudget;
+use finepoint_sensors::gyro::GyroConfig;
+use finepoint_sensors::star_tracker::StarTrackerConfig;
+use finepoint_sensors::telescope::TelescopeConfig;
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// A closed-loop scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short name, used in reports.
+    pub name: String,
+    /// One line on what the scenario is for.
+    #[serde(default)]
+    pub description: String,
+    /// Seed of every random stream of the run.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// Clock: duration, control period, plant step.
+    #[serde(default)]
+    pub clock: ClockConfig,
+    /// Start epoch, UTC `YYYY-MM-DDTHH:MM:SSZ`.
+    pub epoch: String,
+    /// Orbit at the epoch.
+    pub orbit: OrbitConfig,
+    /// The pointing target (and guide star).
+    #[serde(default)]
+    pub target: TargetConfig,
+    /// Initial pointing error.
+    #[serde(default)]
+    pub initial: InitialConfig,
+    /// Spacecraft properties.
+    #[serde(default)]
+    pub spacecraft: SpacecraftConfig,
+    /// Actuator.
+    #[serde(default)]
+    pub actuator: ActuatorConfig,
+    /// Gyro.
+    #[serde(default)]
+    pub gyro: GyroConfig,
+    /// Star tracker.
+    #[serde(default)]
+    pub star_tracker: StarTrackerConfig,
+    /// Telescope guide-star sensor.
+    #[serde(default)]
+    pub telescope: TelescopeConfig,
+    /// Sensing-budget constants (for telescope noise of kind "budget").
+    #[serde(default)]
+    pub sensing_budget: SensingBudget,
+    /// Estimator tuning.
+    #[serde(default)]
+    pub estimator: MekfConfig,
+    /// Controller.
+    #[serde(default)]
+    pub controller: ControllerConfig,
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+/// Simulation clock.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ClockConfig {
+    /// Run length, s (default 600).
+    pub duration_s: f64,
+    /// Control period (one tick), s (default 1).
+    pub period_s: f64,
+    /// Plant internal integration step, s (default 0.01).
+    pub plant_step_s: f64,
+}
+
+impl Default for ClockConfig {
+    fn default() -> Self {
+        Self { duration_s: 600.0, period_s: 1.0, plant_step_s: 0.01 }
+    }
+}
+
+/// Orbit elements in config units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrbitConfig {
+    /// Semi-major axis, km.
+    pub semi_major_axis_km: f64,
+    /// Eccentricity.
+    #[serde(default)]
+    pub eccentricity: f64,
+    /// Inclination, degrees.
+    pub inclination_deg: f64,
+    /// RAAN, degrees.
+    #[serde(default)]
+    pub raan_deg: f64,
+    /// Argument of perigee, degrees.
+    #[serde(default)]
+    pub arg_perigee_deg: f64,
+    /// Mean anomaly at the epoch, degrees.
+    #[serde(default)]
+    pub mean_anomaly_deg: f64,
+}
+
+impl OrbitConfig {
+    /// The elements in SI units.
+    pub fn elements(&self) -> KeplerElements {
+        KeplerElements {
+            semi_major_axis_m: self.semi_major_axis_km * 1e3,
+            eccentricity: self.eccentricity,
+            inclination_rad: self.inclination_deg.to_radians(),
+            raan_rad: self.raan_deg.to_radians(),
+            arg_perigee_rad: self.arg_perigee_deg.to_radians(),
+            mean_anomaly_rad: self.mean_anomaly_deg.to_radians(),
+        }
+    }
+}
+
+/// The target: the telescope boresight (+x) points at (RA, Dec); the guide
+/// star is the target.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TargetConfig {
+    /// Right ascension, degrees.
+    pub ra_deg: f64,
+    /// Declination, degrees.
+    pub dec_deg: f64,
+    /// Roll about the boresight, degrees.
+    pub roll_deg: f64,
+}
+
+impl Default for TargetConfig {
+    fn default() -> Self {
+        // Polaris, roughly: far from the ecliptic.
+        Self { ra_deg: 37.95, dec_deg: 89.26, roll_deg: 0.0 }
+    }
+}
+
+impl TargetConfig {
+    /// Unit direction to the target, inertial frame.
+    pub fn direction_n(&self) -> Vector3<f64> {
+        let (ra, dec) = (self.ra_deg.to_radians(), self.dec_deg.to_radians());
+        Vector3::new(dec.cos() * ra.cos(), dec.cos() * ra.sin(), dec.sin())
+    }
+
+    /// Target attitude q_rn: body +x on the target, rolled by `roll_deg`.
+    pub fn attitude(&self) -> UnitQuaternion<f64> {
+        let x = self.direction_n();
+        let helper = if x.z.abs() < 0.99 { Vector3::z() } else { Vector3::x() };
+        let y = helper.cross(&x).normalize();
+        let z = x.cross(&y);
+        let base = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, y, z])));
+        base * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), self.roll_deg.to_radians())
+    }
+}
+
+/// Initial condition relative to the target.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InitialConfig {
+    /// Initial attitude error (rotation vector, body frame), arcsec per axis.
+    pub attitude_error_arcsec: [f64; 3],
+    /// Initial body rate, arcsec/s per axis.
+    pub rate_arcsec_s: [f64; 3],
+}
+
+impl Default for InitialConfig {
+    fn default() -> Self {
+        Self { attitude_error_arcsec: [1.0; 3], rate_arcsec_s: [0.1; 3] }
+    }
+}
+
+/// Actuator configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ActuatorConfig {
+    /// Per-axis torque limit, N·m (default 2e-3).
+    pub torque_limit_nm: f64,
+}
+
+impl Default for ActuatorConfig {
+    fn default() -> Self {
+        Self { torque_limit_nm: DEFAULT_TORQUE_LIMIT_NM }
+    }
+}
+
+impl Scenario {
+    /// Number of ticks in the run.
+    pub fn ticks(&self) -> u64 {
+        (self.clock.duration_s / self.clock.period_s).round() as u64
+    }
+
+    /// The parsed epoch.
+    pub fn epoch(&self) -> Result<Epoch, ConfigError> {
+        Epoch::parse(&self.epoch).map_err(|e| ConfigError::new("epoch", format!("\"{}\"", self.epoch), e.to_string()))
+    }
+
+    /// Check every section; keys are dotted paths into the file.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if self.name.trim().is_empty() {
+            return Err(ConfigError::new("name", "\"\"", "a non-empty name"));
+        }
+        let c = &self.clock;
+        in_range("clock.period_s", c.period_s, 1e-3, 60.0)?;
+        in_range("clock.duration_s", c.duration_s, c.period_s, 1e7)?;
+        in_range("clock.plant_step_s", c.plant_step_s, 1e-5, c.period_s)?;
+        let steps = c.period_s / c.plant_step_s;
+        if (steps - steps.round()).abs() > 1e-9 * steps {
+            return Err(ConfigError::new("clock.plant_step_s", c.plant_step_s, "a step that divides clock.period_s exactly"));
+        }
+        self.epoch()?;
+        let o = &self.orbit;
+        positive("orbit.semi_major_axis_km", o.semi_major_axis_km)?;
+        o.elements().validate().map_err(|e| e.under("orbit"))?;
+        in_range("target.ra_deg", self.target.ra_deg, -360.0, 360.0)?;
+        in_range("target.dec_deg", self.target.dec_deg, -90.0, 90.0)?;
+        in_range("target.roll_deg", self.target.roll_deg, -360.0, 360.0)?;
+        for (i, v) in self.initial.attitude_error_arcsec.iter().enumerate() {
+            in_range(&format!("initial.attitude_error_arcsec[{i}]"), *v, -36_000.0, 36_000.0)?;
+        }
+        for (i, v) in self.initial.rate_arcsec_s.iter().enumerate() {
+            in_range(&format!("initial.rate_arcsec_s[{i}]"), *v, -3_600.0, 3_600.0)?;
+        }
+        self.spacecraft.validate().map_err(|e| e.under("spacecraft"))?;
+        positive("actuator.torque_limit_nm", self.actuator.torque_limit_nm)?;
+        self.gyro.validate().map_err(|e| e.under("gyro"))?;
+        self.star_tracker.validate().map_err(|e| e.under("star_tracker"))?;
+        self.telescope.validate().map_err(|e| e.under("telescope"))?;
+        self.sensing_budget.validate().map_err(|e| e.under("sensing_budget"))?;
+        self.estimator.validate().map_err(|e| e.under("estimator"))?;
+        self.controller.validate().map_err(|e| e.under("controller"))?;
+        Ok(())
+    }
+}

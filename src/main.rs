@@ -3,8 +3,14 @@
 use clap::{Args, Parser, Subcommand};
 use finepoint_runtime::commands::{disturbances, run, sensing};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
+use finepoint_runtime::process::{run_child, Role};
+use finepoint_runtime::scheduler::{IpcOptions, Mode};
+use finepoint_runtime::transport::ipc::WaitStrategy;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Duration;
 
 /// finepoint — a real-time software-in-the-loop runtime for nanosatellite fine pointing.
 #[derive(Debug, Parser)]
@@ -22,12 +28,44 @@ enum Command {
     Sensing(SensingArgs),
     /// Monte Carlo spectrum of the environmental disturbance torques
     Disturbances(DisturbancesArgs),
+    /// Serve as a node process of an iceoryx2 run (started by `run`)
+    #[command(hide = true)]
+    Node(NodeArgs),
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
 enum TransportArg {
+    /// Estimator and controller as separate processes over iceoryx2 shared memory
+    Ipc,
     /// Threads and in-process channels
     Inproc,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum ModeArg {
+    /// Wait for every command: deterministic, as fast as the nodes allow
+    Lockstep,
+    /// Release ticks at absolute wall-clock instants; count deadline misses
+    Paced,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum RoleArg {
+    Estimator,
+    Controller,
+}
+
+#[derive(Debug, Args)]
+struct NodeArgs {
+    /// Which node to serve
+    #[arg(value_enum)]
+    role: RoleArg,
+    /// iceoryx2 prefix of the run
+    #[arg(long)]
+    prefix: String,
+    /// Spin this long before blocking when waiting for input [µs]
+    #[arg(long, default_value_t = 0)]
+    spin_us: u64,
 }
 
 #[derive(Debug, Args)]
@@ -35,8 +73,17 @@ struct RunArgs {
     /// Scenario file (TOML), e.g. configs/paper-demo.toml
     scenario: PathBuf,
     /// How estimator and controller are connected
-    #[arg(long, value_enum, default_value = "inproc")]
+    #[arg(long, value_enum, default_value = "ipc")]
     transport: TransportArg,
+    /// Lockstep (deterministic) or paced (wall-clock deadlines)
+    #[arg(long, value_enum, default_value = "lockstep")]
+    mode: ModeArg,
+    /// Paced mode: run this many times faster than real time
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    speedup: f64,
+    /// iceoryx2: poll this long before sleeping when waiting for a message [µs] (for dedicated cores)
+    #[arg(long, default_value_t = 0)]
+    spin_us: u64,
     /// Output directory (default out/<scenario name>)
     #[arg(long)]
     out: Option<PathBuf>,
@@ -100,14 +147,37 @@ struct DisturbancesArgs {
 
 fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Run(a) => run::run(&run::RunRequest {
-            scenario: a.scenario,
-            transport: match a.transport {
+        Command::Run(a) => {
+            if !(a.speedup.is_finite() && a.speedup > 0.0) {
+                anyhow::bail!("`--speedup` = {} is not allowed: a finite number > 0", a.speedup);
+            }
+            let wait =
+                if a.spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(a.spin_us)) };
+            let stop = Arc::new(AtomicBool::new(false));
+            for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+                signal_hook::flag::register(sig, Arc::clone(&stop))?;
+            }
+            let transport = match a.transport {
                 TransportArg::Inproc => run::Transport::Inproc,
-            },
-            out: a.out,
-            json: a.json,
-        })?,
+                TransportArg::Ipc => {
+                    run::Transport::Ipc(IpcOptions { exe: std::env::current_exe()?, wait, stop: Some(stop), prefix: None })
+                }
+            };
+            let mode = match a.mode {
+                ModeArg::Lockstep => Mode::Lockstep,
+                ModeArg::Paced => Mode::Paced { speedup: a.speedup },
+            };
+            run::run(&run::RunRequest { scenario: a.scenario, transport, mode, out: a.out, json: a.json })?
+        }
+        Command::Node(a) => {
+            let role = match a.role {
+                RoleArg::Estimator => Role::Estimator,
+                RoleArg::Controller => Role::Controller,
+            };
+            let wait =
+                if a.spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(a.spin_us)) };
+            run_child(role, &a.prefix, wait)?;
+        }
         Command::Sensing(a) => sensing::run(&sensing::SensingRequest {
             aperture_mm: a.aperture_mm,
             mag: a.mag,

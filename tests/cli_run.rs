@@ -41,9 +41,42 @@ fn run_writes_trajectory_plot_and_summary() {
     assert!(csv.lines().next().unwrap().contains("los_err_arcsec"));
     let svg = std::fs::read_to_string(dir.path().join("pointing.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("1″"));
-    let text = finepoint(&["run", "configs/lqr-baseline.toml", "--out", dir.path().join("lqr").to_str().unwrap()]);
-    assert!(text.status.success());
-    assert!(String::from_utf8_lossy(&text.stdout).contains("RMS LOS error"));
+    assert_eq!(s["transport"], "inproc");
+}
+
+#[test]
+fn default_run_is_ipc_and_reports_latency() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = finepoint(&["run", "configs/lqr-baseline.toml", "--out", dir.path().to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for want in ["RMS LOS error", "iceoryx2", "end_to_end", "p99.9", "deadline"] {
+        assert!(text.contains(want), "{want} missing from:\n{text}");
+    }
+    let s: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["transport"], "iceoryx2");
+    let pids: Vec<u64> = ["scheduler", "estimator", "controller"].iter().map(|k| s["processes"][k].as_u64().unwrap()).collect();
+    assert!(pids[0] != pids[1] && pids[1] != pids[2] && pids[0] != pids[2], "{pids:?}");
+    for h in [
+        "sensors_to_estimator",
+        "estimator_to_controller",
+        "controller_to_scheduler",
+        "estimator_compute",
+        "controller_compute",
+        "end_to_end",
+    ] {
+        let p = &s["latency"][h];
+        for k in ["count", "p50_ns", "p90_ns", "p99_ns", "p999_ns", "max_ns"] {
+            assert!(p[k].is_u64(), "latency.{h}.{k}: {p}");
+        }
+        assert!(p["p50_ns"].as_u64() <= p["max_ns"].as_u64());
+    }
+    for k in ["budget_ns", "misses", "worst_overrun_ns"] {
+        assert!(s["deadline"][k].is_u64());
+    }
+    let hgrm = std::fs::read_to_string(dir.path().join("latency.hgrm")).unwrap();
+    assert!(hgrm.lines().any(|l| l.starts_with("Tag=end_to_end,")), "{hgrm}");
+    assert!(std::fs::read_to_string(dir.path().join("latency.svg")).unwrap().starts_with("<svg"));
 }
 
 #[test]

@@ -7,11 +7,12 @@
 
 use finepoint_runtime::commands::run::{execute, RunOutcome, Transport};
 use finepoint_runtime::scenario::load_scenario;
+use finepoint_runtime::scheduler::Mode;
 use std::path::Path;
 
 fn run(name: &str) -> RunOutcome {
     let scn = load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs").join(format!("{name}.toml"))).unwrap();
-    execute(&scn, Transport::Inproc).unwrap()
+    execute(&scn, &Transport::Inproc, Mode::Lockstep).unwrap()
 }
 
 #[test]

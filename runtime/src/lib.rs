@@ -15,6 +15,7 @@ pub mod nodes;
 pub mod output;
 pub mod plant_sim;
 pub mod plot;
+pub mod process;
 pub mod progress;
 pub mod run_report;
 pub mod scenario;

@@ -120,6 +120,8 @@ pub struct Estimate {
     pub covariance: [f64; ERROR_STATES * ERROR_STATES],
     /// Estimator compute time for this tick, ns (timing only).
     pub compute_ns: u64,
+    /// Monotonic clock when the SensorSample was received, ns (timing only).
+    pub received_mono_ns: u64,
     /// Monotonic clock at publish, ns (timing only).
     pub publish_mono_ns: u64,
 }
@@ -138,6 +140,7 @@ impl Default for Estimate {
             torque_rate_b_nm_s: [0.0; 3],
             covariance: [0.0; ERROR_STATES * ERROR_STATES],
             compute_ns: 0,
+            received_mono_ns: 0,
             publish_mono_ns: 0,
         }
     }
@@ -167,6 +170,8 @@ pub mod status {
     pub const FAILED: u32 = 2;
     /// The command came from the LQR law by design (no QP).
     pub const LQR: u32 = 3;
+    /// No command arrived by the deadline: the scheduler held the last one.
+    pub const HELD: u32 = 4;
 }
 
 /// The torque command for [t_k, t_k+1) (controller → scheduler).
@@ -192,6 +197,8 @@ pub struct Command {
     pub solve_ns: u64,
     /// Controller compute time for this tick, ns (timing only).
     pub compute_ns: u64,
+    /// Monotonic clock when the Estimate was received, ns (timing only).
+    pub received_mono_ns: u64,
     /// Monotonic clock at publish, ns (timing only).
     pub publish_mono_ns: u64,
 }

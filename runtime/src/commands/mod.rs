@@ -24,6 +24,6 @@ pub enum CommandError {
     #[error(transparent)]
     Scenario(#[from] crate::scenario::ScenarioError),
     /// The run failed.
-    #[error("run failed: {0}")]
+    #[error(transparent)]
     Run(#[from] crate::scheduler::RunError),
 }

@@ -2,17 +2,21 @@
 
 use super::CommandError;
 use crate::output::OutputDir;
-use crate::run_report::{digest_records, pointing_plot, tick_metrics, trajectory_rows, RunSummary, TickMetrics};
+use crate::run_report::{
+    digest_records, pointing_plot, tick_metrics, trajectory_rows, Latency, Processes, RunSummary, TickMetrics,
+};
 use crate::scenario::{load_scenario, Scenario};
-use crate::scheduler::{run_inproc, TickRecord};
+use crate::scheduler::{run_inproc, run_ipc, IpcOptions, Mode, TickRecord};
 use finepoint_controller::ControllerKind;
 use std::path::PathBuf;
 
 /// How the nodes are connected.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Transport {
     /// Threads and crossbeam channels in one process.
     Inproc,
+    /// Separate processes over iceoryx2 shared memory.
+    Ipc(IpcOptions),
 }
 
 impl Transport {
@@ -20,7 +24,14 @@ impl Transport {
     pub fn name(&self) -> &'static str {
         match self {
             Transport::Inproc => "inproc",
+            Transport::Ipc(_) => "iceoryx2",
         }
+    }
+}
+
+impl PartialEq for IpcOptions {
+    fn eq(&self, other: &Self) -> bool {
+        self.exe == other.exe && self.wait == other.wait
     }
 }
 
@@ -31,13 +42,15 @@ pub struct RunRequest {
     pub scenario: PathBuf,
     /// Transport.
     pub transport: Transport,
+    /// Lockstep or paced.
+    pub mode: Mode,
     /// Output directory (default out/<scenario name>).
     pub out: Option<PathBuf>,
     /// Print summary.json instead of the text summary.
     pub json: bool,
 }
 
-/// A finished run: its records, metrics and summary.
+/// A finished run: its records, metrics, latency and summary.
 pub struct RunOutcome {
     /// The scenario that ran.
     pub scenario: Scenario,
@@ -45,14 +58,23 @@ pub struct RunOutcome {
     pub records: Vec<TickRecord>,
     /// Per-tick metrics.
     pub metrics: Vec<TickMetrics>,
+    /// Latency histograms.
+    pub latency: Latency,
     /// The summary.
     pub summary: RunSummary,
 }
 
 /// Run a loaded scenario and summarise it (no files written).
-pub fn execute(scn: &Scenario, transport: Transport) -> Result<RunOutcome, CommandError> {
-    let records = match transport {
-        Transport::Inproc => run_inproc(scn)?,
+pub fn execute(scn: &Scenario, transport: &Transport, mode: Mode) -> Result<RunOutcome, CommandError> {
+    let (records, processes) = match transport {
+        Transport::Inproc => {
+            let pid = std::process::id();
+            (run_inproc(scn, mode)?, Processes { scheduler: pid, estimator: pid, controller: pid })
+        }
+        Transport::Ipc(opts) => {
+            let (r, p) = run_ipc(scn, mode, opts)?;
+            (r, Processes { scheduler: p.scheduler, estimator: p.estimator, controller: p.controller })
+        }
     };
     let q_target = scn.target.attitude();
     let target_n = scn.target.direction_n();
@@ -67,44 +89,86 @@ pub fn execute(scn: &Scenario, transport: Transport) -> Result<RunOutcome, Comma
         ControllerKind::Mpc => "mpc",
         ControllerKind::Lqr => "lqr",
     };
-    let summary =
+    let (paced, budget_ns) = match mode {
+        Mode::Lockstep => (false, 0),
+        Mode::Paced { speedup } => (true, (scn.clock.period_s / speedup * scn.timing.deadline_fraction * 1e9) as u64),
+    };
+    let latency = Latency::from_records(&records, budget_ns, paced);
+    let mut summary =
         RunSummary::new(&scn.name, scn.seed, transport.name(), controller, &records, &metrics, digest_records(&records));
-    Ok(RunOutcome { scenario: scn.clone(), records, metrics, summary })
+    summary.mode = if paced { "paced" } else { "lockstep" }.to_string();
+    summary.processes = processes;
+    summary.latency = latency.summary();
+    summary.deadline = latency.deadline.clone();
+    Ok(RunOutcome { scenario: scn.clone(), records, metrics, latency, summary })
 }
 
-/// Load, run, write trajectory.csv, pointing.svg and summary.json, print.
+fn print_summary(s: &RunSummary) {
+    println!(
+        "{} — {} ticks, {} controller, {} transport, {} mode, seed {}",
+        s.scenario, s.ticks, s.controller, s.transport, s.mode, s.seed
+    );
+    println!("  RMS LOS error             {:.4}″ (whole run)   {:.4}″ (after 60 s)", s.rms_los_arcsec, s.rms_los_settled_arcsec);
+    println!("  RMS 3-axis attitude error {:.4}″", s.rms_attitude_3axis_arcsec);
+    println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
+    println!("  max |torque command|      {:.3e} N·m", s.max_abs_torque_nm);
+    let m = &s.mpc;
+    println!(
+        "  controller                solved {}  almost {}  fallbacks {}  solve p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
+        m.solved, m.almost_solved, m.fallbacks, m.solve_us.p50, m.solve_us.p99, m.solve_us.max
+    );
+    println!(
+        "  estimator NEES mean       {:.2} (15 states)  {:.2} (attitude, 3)",
+        s.estimator.nees_mean, s.estimator.nees_attitude_mean
+    );
+    println!(
+        "  processes                 scheduler {}  estimator {}  controller {}",
+        s.processes.scheduler, s.processes.estimator, s.processes.controller
+    );
+    println!("  latency [µs]              {:>10} {:>10} {:>10} {:>10} {:>8}", "p50", "p99", "p99.9", "max", "count");
+    for (name, p) in &s.latency {
+        let us = |ns: u64| ns as f64 / 1e3;
+        println!(
+            "    {:<24}{:>10.1} {:>10.1} {:>10.1} {:>10.1} {:>8}",
+            name,
+            us(p.p50_ns),
+            us(p.p99_ns),
+            us(p.p999_ns),
+            us(p.max_ns),
+            p.count
+        );
+    }
+    let d = &s.deadline;
+    if d.budget_ns > 0 {
+        println!(
+            "  deadline                  budget {:.1} µs  misses {}  worst overrun {:.1} µs",
+            d.budget_ns as f64 / 1e3,
+            d.misses,
+            d.worst_overrun_ns as f64 / 1e3
+        );
+    } else {
+        println!("  deadline                  none (lockstep waits for every command)");
+    }
+    println!("  digest                    {}", s.digest);
+}
+
+/// Load, run, write trajectory.csv, pointing.svg, summary.json, latency.{hgrm,svg}, print.
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
     let scn = load_scenario(&r.scenario)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
-    let o = execute(&scn, r.transport)?;
+    let o = execute(&scn, &r.transport, r.mode)?;
     let rows = trajectory_rows(&o.records, &o.metrics);
     let written = vec![
         out.write_csv("trajectory.csv", &rows)?,
         pointing_plot(&rows, &format!("{}: line-of-sight error, {} ticks", scn.name, rows.len()), &out)?,
+        o.latency.write_hgrm(&out, scn.clock.duration_s)?,
+        o.latency.write_svg(&out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
         out.write_json("summary.json", &o.summary)?,
     ];
-    let s = &o.summary;
     if r.json {
-        println!("{}", serde_json::to_string_pretty(s).expect("summary serialises"));
+        println!("{}", serde_json::to_string_pretty(&o.summary).expect("summary serialises"));
     } else {
-        println!("{} — {} ticks, {} controller, {} transport, seed {}", s.scenario, s.ticks, s.controller, s.transport, s.seed);
-        println!(
-            "  RMS LOS error             {:.4}″ (whole run)   {:.4}″ (after 60 s)",
-            s.rms_los_arcsec, s.rms_los_settled_arcsec
-        );
-        println!("  RMS 3-axis attitude error {:.4}″", s.rms_attitude_3axis_arcsec);
-        println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
-        println!("  max |torque command|      {:.3e} N·m", s.max_abs_torque_nm);
-        let m = &s.mpc;
-        println!(
-            "  controller                solved {}  almost {}  fallbacks {}  solve p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
-            m.solved, m.almost_solved, m.fallbacks, m.solve_us.p50, m.solve_us.p99, m.solve_us.max
-        );
-        println!(
-            "  estimator NEES mean       {:.2} (15 states)  {:.2} (attitude, 3)",
-            s.estimator.nees_mean, s.estimator.nees_attitude_mean
-        );
-        println!("  digest                    {}", s.digest);
+        print_summary(&o.summary);
     }
     for p in written {
         eprintln!("wrote {}", p.display());

@@ -17,6 +17,8 @@ enum Law {
 pub struct ControllerNode {
     law: Law,
     q_target: UnitQuaternion<f64>,
+    delay: std::time::Duration,
+    delay_every: u64,
 }
 
 impl ControllerNode {
@@ -30,7 +32,12 @@ impl ControllerNode {
             ControllerKind::Mpc => Law::Mpc(Box::new(Mpc::new(&model, &cfg)?)),
             ControllerKind::Lqr => Law::Lqr(Box::new(Lqr::new(&model, &cfg)?)),
         };
-        Ok(Self { law, q_target: scn.target.attitude() })
+        Ok(Self {
+            law,
+            q_target: scn.target.attitude(),
+            delay: std::time::Duration::from_secs_f64(scn.timing.controller_delay_s),
+            delay_every: scn.timing.controller_delay_every,
+        })
     }
 
     /// Solver constructions so far (0 for LQR).
@@ -75,6 +82,10 @@ impl ControllerNode {
             }
         };
         cmd.torque_b_nm = torque.into();
+        if !self.delay.is_zero() && e.tick % self.delay_every == 0 {
+            // The test knob of [timing]: a deliberately slow controller.
+            std::thread::sleep(self.delay);
+        }
         cmd.compute_ns = start.elapsed().as_nanos() as u64;
         cmd
     }

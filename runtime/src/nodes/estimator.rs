@@ -72,6 +72,7 @@ impl EstimatorNode {
             torque_rate_b_nm_s: x.torque_rate_b_nm_s.into(),
             covariance: cov,
             compute_ns: start.elapsed().as_nanos() as u64,
+            received_mono_ns: 0,
             publish_mono_ns: 0,
         })
     }

@@ -1,7 +1,7 @@
 //! The loop every node runs: receive, handle, publish, until the stop tick.
 
 use super::STOP_TICK;
-use crate::transport::{Publisher, Subscriber, TransportError};
+use crate::transport::{monotonic_ns, Publisher, Stamped, Subscriber, TransportError};
 use std::time::Duration;
 
 /// Why a node stopped abnormally.
@@ -63,7 +63,7 @@ pub fn run_node<I, O, S, P, F, E>(
 ) -> Result<u64, NodeError>
 where
     I: Ticked,
-    O: Ticked,
+    O: Ticked + Stamped,
     S: Subscriber<I>,
     P: Publisher<O>,
     F: FnMut(&I) -> Result<O, E>,
@@ -71,7 +71,9 @@ where
 {
     let mut handled = 0;
     loop {
-        let Some(msg) = sub.receive(idle_limit)? else {
+        let received = sub.receive(idle_limit)?;
+        let rx_ns = monotonic_ns();
+        let Some(msg) = received else {
             return Err(NodeError::Silent { node: name, seconds: idle_limit.as_secs() });
         };
         if msg.tick() == STOP_TICK {
@@ -80,7 +82,8 @@ where
             }
             return Ok(handled);
         }
-        let out = handle(&msg).map_err(|e| NodeError::Component { node: name, message: e.to_string() })?;
+        let mut out = handle(&msg).map_err(|e| NodeError::Component { node: name, message: e.to_string() })?;
+        out.set_input_received(rx_ns);
         for p in pubs.iter_mut() {
             p.publish(&out)?;
         }

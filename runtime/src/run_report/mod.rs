@@ -2,11 +2,13 @@
 //! trajectory CSV, the pointing plot, and the determinism digest.
 
 mod digest;
+mod latency;
 mod metrics;
 mod summary;
 mod trajectory;
 
 pub use digest::digest_records;
+pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS};
 pub use metrics::{tick_metrics, TickMetrics};
-pub use summary::{MpcSummary, RunSummary, SolveTimes};
+pub use summary::{MpcSummary, Processes, RunSummary, SolveTimes};
 pub use trajectory::{pointing_plot, trajectory_rows, TrajectoryRow};

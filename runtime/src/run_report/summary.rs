@@ -71,6 +71,25 @@ pub struct RunSummary {
     pub estimator: EstimatorSummary,
     /// SHA-256 of every message payload in order (timing excluded).
     pub digest: String,
+    /// "lockstep" or "paced".
+    pub mode: String,
+    /// Process ids by node (all equal for inproc).
+    pub processes: Processes,
+    /// Latency histograms by name.
+    pub latency: std::collections::BTreeMap<String, super::Percentiles>,
+    /// Deadline accounting.
+    pub deadline: super::DeadlineSummary,
+}
+
+/// Process ids by node.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, Eq, Default)]
+pub struct Processes {
+    /// The scheduler (plant and sensors).
+    pub scheduler: u32,
+    /// The estimator.
+    pub estimator: u32,
+    /// The controller.
+    pub controller: u32,
 }
 
 fn rms(v: impl Iterator<Item = f64>) -> f64 {
@@ -150,6 +169,10 @@ impl RunSummary {
                     / ARCSEC_RAD,
             },
             digest,
+            mode: String::new(),
+            processes: Processes::default(),
+            latency: Default::default(),
+            deadline: super::DeadlineSummary { budget_ns: 0, misses: 0, worst_overrun_ns: 0 },
         }
     }
 }

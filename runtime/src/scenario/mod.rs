@@ -7,5 +7,5 @@
 mod config;
 mod load;
 
-pub use config::{ClockConfig, InitialConfig, OrbitConfig, Scenario, TargetConfig};
-pub use load::{load_scenario, ScenarioError};
+pub use config::{ClockConfig, InitialConfig, OrbitConfig, Scenario, TargetConfig, TimingConfig};
+pub use load::{load_scenario, parse_scenario, ScenarioError};

@@ -1,8 +1,9 @@
 //! Transports carry messages between nodes. A publisher stamps the
 //! monotonic clock into the message at publish; a subscriber waits for the
-//! next message up to a timeout. Implementations: in-process (crossbeam).
+//! next message up to a timeout. Implementations: in-process (crossbeam) and iceoryx2 (shared memory).
 
 pub mod inproc;
+pub mod ipc;
 
 use std::time::Duration;
 
@@ -12,6 +13,9 @@ pub enum TransportError {
     /// The other side has gone away.
     #[error("channel `{0}` disconnected (the peer stopped or crashed)")]
     Disconnected(&'static str),
+    /// iceoryx2 refused an operation.
+    #[error("iceoryx2: {0}")]
+    Ipc(String),
 }
 
 /// Sends messages of type `T`.
@@ -32,6 +36,8 @@ pub trait Stamped {
     fn stamp(&mut self, mono_ns: u64);
     /// The monotonic publish stamp, ns.
     fn stamped_ns(&self) -> u64;
+    /// Record when this message's input was received (no-op without an input).
+    fn set_input_received(&mut self, _mono_ns: u64) {}
 }
 
 macro_rules! stamped {
@@ -45,10 +51,23 @@ macro_rules! stamped {
             }
         }
     };
+    ($t:ty, received) => {
+        impl Stamped for $t {
+            fn stamp(&mut self, mono_ns: u64) {
+                self.publish_mono_ns = mono_ns;
+            }
+            fn stamped_ns(&self) -> u64 {
+                self.publish_mono_ns
+            }
+            fn set_input_received(&mut self, mono_ns: u64) {
+                self.received_mono_ns = mono_ns;
+            }
+        }
+    };
 }
 stamped!(finepoint_msgs::SensorSample);
-stamped!(finepoint_msgs::Estimate);
-stamped!(finepoint_msgs::Command);
+stamped!(finepoint_msgs::Estimate, received);
+stamped!(finepoint_msgs::Command, received);
 
 /// CLOCK_MONOTONIC in ns: one time base shared by every process of a run
 /// (std's `Instant` cannot be sent between processes).

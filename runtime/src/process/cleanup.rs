@@ -1,0 +1,74 @@
+//! Every run lives under its own iceoryx2 prefix; at teardown every file of
+//! that prefix is removed, whether the nodes exited cleanly or were killed.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Where iceoryx2 0.10 puts its files: shared memory and its root path.
+const ROOTS: [&str; 2] = ["/dev/shm", "/tmp/iceoryx2"];
+
+/// A prefix unique to this process and call: `fp<pid>_<n>_`.
+pub fn unique_prefix() -> String {
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let nanos = crate::transport::monotonic_ns() % 1_000_000;
+    format!("fp{}_{n}_{nanos}_", std::process::id())
+}
+
+fn walk(dir: &Path, prefix: &str, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        let path = e.path();
+        let name = e.file_name().to_string_lossy().into_owned();
+        if name.starts_with(prefix) {
+            out.push(path);
+        } else if e.file_type().map(|t| t.is_dir()).unwrap_or(false) {
+            walk(&path, prefix, out);
+        }
+    }
+}
+
+/// Every file or directory whose name starts with `prefix` under the roots.
+pub fn prefix_files(prefix: &str) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for root in ROOTS {
+        walk(Path::new(root), prefix, &mut out);
+    }
+    out
+}
+
+/// Remove them all; returns how many were removed.
+pub fn remove_prefix_files(prefix: &str) -> usize {
+    let files = prefix_files(prefix);
+    for f in &files {
+        if f.is_dir() {
+            std::fs::remove_dir_all(f).ok();
+        } else {
+            std::fs::remove_file(f).ok();
+        }
+    }
+    files.len()
+}
+
+/// Removes the prefix's files when dropped (also on error paths).
+pub struct PrefixGuard {
+    prefix: String,
+}
+
+impl PrefixGuard {
+    /// Guard `prefix`.
+    pub fn new(prefix: String) -> Self {
+        Self { prefix }
+    }
+
+    /// The guarded prefix.
+    pub fn prefix(&self) -> &str {
+        &self.prefix
+    }
+}
+
+impl Drop for PrefixGuard {
+    fn drop(&mut self) {
+        remove_prefix_files(&self.prefix);
+    }
+}

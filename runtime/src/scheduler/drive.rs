@@ -1,0 +1,159 @@
+//! The scheduler loop, generic over the transport's scheduler-side ports.
+
+use super::{sleep_until_mono_ns, RunError, PEER_TIMEOUT};
+use crate::nodes::Ticked;
+use crate::plant_sim::{PlantSim, Truth};
+use crate::scenario::Scenario;
+use crate::transport::{monotonic_ns, Publisher, Subscriber};
+use finepoint_msgs::{status, Command, Estimate, SensorSample};
+use nalgebra::Vector3;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+/// Lockstep or paced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Mode {
+    /// Wait for every command (deterministic).
+    Lockstep,
+    /// Release ticks at wall-clock instants, `speedup`× faster than real time.
+    Paced {
+        /// Simulated seconds per wall-clock second.
+        speedup: f64,
+    },
+}
+
+/// Wall-clock facts of one tick (never part of a digest).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TickTiming {
+    /// When the tick was released (sensors published), CLOCK_MONOTONIC ns.
+    pub release_mono_ns: u64,
+    /// Release lateness versus its scheduled instant (paced), ns.
+    pub release_jitter_ns: u64,
+    /// When the scheduler received the command (0 if it missed), ns.
+    pub command_received_mono_ns: u64,
+    /// Whether the command missed its deadline (the last one was held).
+    pub missed: bool,
+}
+
+/// Everything that happened in one tick.
+#[derive(Debug, Clone, Copy)]
+pub struct TickRecord {
+    /// The true state at t_k.
+    pub truth: Truth,
+    /// What the sensors published.
+    pub sample: SensorSample,
+    /// What the estimator published (valid = 0 if none arrived in time).
+    pub estimate: Estimate,
+    /// The command used: the controller's, or a HELD stand-in after a miss.
+    pub command: Command,
+    /// The torque the actuator applied over [t_k, t_k+1).
+    pub applied_b_nm: Vector3<f64>,
+    /// Wall-clock timing.
+    pub timing: TickTiming,
+}
+
+/// Options of a drive.
+pub struct DriveOptions<'a> {
+    /// Lockstep or paced.
+    pub mode: Mode,
+    /// Called while waiting; returns an error when a peer is known dead.
+    pub liveness: &'a mut dyn FnMut() -> Result<(), RunError>,
+    /// Set by a signal handler to stop the run.
+    pub stop: Option<&'a AtomicBool>,
+}
+
+/// Receive the message for `tick` before `deadline_ns`, discarding stale ones.
+fn receive_for<T: Ticked, S: Subscriber<T>>(
+    sub: &mut S,
+    channel: &'static str,
+    tick: u64,
+    deadline_ns: Option<u64>,
+    liveness: &mut dyn FnMut() -> Result<(), RunError>,
+) -> Result<Option<T>, RunError> {
+    let silent_since = monotonic_ns();
+    loop {
+        let now = monotonic_ns();
+        let slice = match deadline_ns {
+            Some(d) if now >= d => return Ok(None),
+            Some(d) => Duration::from_nanos(d - now).min(Duration::from_millis(100)),
+            None => Duration::from_millis(100),
+        };
+        match sub.receive(slice)? {
+            Some(m) if m.tick() == tick => return Ok(Some(m)),
+            Some(m) if m.tick() < tick => continue, // late answer to an earlier tick
+            Some(m) => return Err(RunError::OutOfStep { channel, expected: tick, got: m.tick() }),
+            None => {
+                liveness()?;
+                if deadline_ns.is_none() && monotonic_ns() - silent_since > PEER_TIMEOUT.as_nanos() as u64 {
+                    return Err(RunError::Silent { peer: channel, seconds: PEER_TIMEOUT.as_secs(), tick });
+                }
+            }
+        }
+    }
+}
+
+/// Drive the plant over any transport's scheduler-side ports.
+pub fn drive<PS, SE, SC>(
+    scn: &Scenario,
+    opts: DriveOptions<'_>,
+    sensors: &mut PS,
+    estimates: &mut SE,
+    commands: &mut SC,
+) -> Result<Vec<TickRecord>, RunError>
+where
+    PS: Publisher<SensorSample>,
+    SE: Subscriber<Estimate>,
+    SC: Subscriber<Command>,
+{
+    let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
+    let mut records = Vec::with_capacity(scn.ticks() as usize);
+    let period_wall_ns = match opts.mode {
+        Mode::Lockstep => 0,
+        Mode::Paced { speedup } => (scn.clock.period_s / speedup * 1e9) as u64,
+    };
+    let budget_ns = (period_wall_ns as f64 * scn.timing.deadline_fraction) as u64;
+    let t0 = monotonic_ns() + 2 * period_wall_ns;
+    let mut held = Vector3::zeros();
+    for k in 0..scn.ticks() {
+        if opts.stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
+            sensors.publish(&SensorSample::stop()).ok();
+            return Err(RunError::Interrupted { tick: k });
+        }
+        let mut timing = TickTiming::default();
+        let deadline = if period_wall_ns > 0 {
+            let scheduled = t0 + k * period_wall_ns;
+            sleep_until_mono_ns(scheduled);
+            timing.release_jitter_ns = monotonic_ns().saturating_sub(scheduled);
+            Some(scheduled + budget_ns)
+        } else {
+            None
+        };
+        let (sample, truth) = plant.sample();
+        timing.release_mono_ns = monotonic_ns();
+        sensors.publish(&sample)?;
+        let command = match receive_for(commands, "controller", k, deadline, opts.liveness)? {
+            Some(c) => {
+                timing.command_received_mono_ns = monotonic_ns();
+                held = Vector3::from(c.torque_b_nm);
+                c
+            }
+            None => {
+                timing.missed = true;
+                Command { tick: k, t_ns: sample.t_ns, torque_b_nm: held.into(), status: status::HELD, ..Default::default() }
+            }
+        };
+        // The estimate for k was published before the controller could answer.
+        let est_deadline = deadline.map(|d| d + period_wall_ns - budget_ns);
+        let estimate = receive_for(estimates, "estimator", k, est_deadline, opts.liveness)?.unwrap_or(Estimate {
+            tick: k,
+            t_ns: sample.t_ns,
+            ..Default::default()
+        });
+        let applied_b_nm = plant.advance(&held);
+        let mut sample = sample;
+        sample.publish_mono_ns = timing.release_mono_ns;
+        records.push(TickRecord { truth, sample, estimate, command, applied_b_nm, timing });
+    }
+    sensors.publish(&SensorSample::stop())?;
+    Ok(records)
+}

@@ -1,0 +1,71 @@
+//! A run over iceoryx2: the scheduler in this process, the estimator and the
+//! controller as child processes, each run under its own prefix.
+
+use super::{drive, DriveOptions, Mode, RunError, TickRecord};
+use crate::process::{unique_prefix, ChildNode, ChildSet, PrefixGuard};
+use crate::scenario::Scenario;
+use crate::transport::ipc::{IpcNode, WaitStrategy};
+use finepoint_msgs::{Command, Estimate, SensorSample};
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Duration;
+
+/// How an iceoryx2 run is set up.
+#[derive(Debug, Clone)]
+pub struct IpcOptions {
+    /// The finepoint binary to start the nodes from.
+    pub exe: PathBuf,
+    /// How subscribers wait.
+    pub wait: WaitStrategy,
+    /// Set by SIGINT/SIGTERM.
+    pub stop: Option<Arc<AtomicBool>>,
+    /// The iceoryx2 prefix (default: a fresh unique one per run).
+    pub prefix: Option<String>,
+}
+
+/// Process ids of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Pids {
+    /// This process.
+    pub scheduler: u32,
+    /// The estimator process.
+    pub estimator: u32,
+    /// The controller process.
+    pub controller: u32,
+}
+
+/// Run `scn` with the nodes in separate processes; returns the records and pids.
+pub fn run_ipc(scn: &Scenario, mode: Mode, opts: &IpcOptions) -> Result<(Vec<TickRecord>, Pids), RunError> {
+    let guard = PrefixGuard::new(opts.prefix.clone().unwrap_or_else(unique_prefix));
+    let prefix = guard.prefix().to_string();
+    let toml = toml::to_string(scn).map_err(|e| RunError::Build(format!("cannot serialise the scenario: {e}")))?;
+    let extra: Vec<String> = match opts.wait {
+        WaitStrategy::Block => vec![],
+        WaitStrategy::SpinThenBlock(d) => vec!["--spin-us".into(), d.as_micros().to_string()],
+    };
+    let result = {
+        let node = IpcNode::new(&prefix, "scheduler")?;
+        let mut sensors = node.publisher::<SensorSample>("sensors")?;
+        let mut estimates = node.subscriber::<Estimate>("estimate", opts.wait)?;
+        let mut commands = node.subscriber::<Command>("command", opts.wait)?;
+        let mut children = ChildSet::default();
+        for name in ["estimator", "controller"] {
+            children.nodes.push(ChildNode::spawn(&opts.exe, name, &prefix, &extra, &toml)?);
+        }
+        let pids = Pids {
+            scheduler: std::process::id(),
+            estimator: children.pid("estimator").unwrap_or(0),
+            controller: children.pid("controller").unwrap_or(0),
+        };
+        let mut alive = || children.check_alive();
+        let drive_opts = DriveOptions { mode, liveness: &mut alive, stop: opts.stop.as_deref() };
+        let records = drive(scn, drive_opts, &mut sensors, &mut estimates, &mut commands);
+        for c in &mut children.nodes {
+            c.finish(Duration::from_secs(5));
+        }
+        records.map(|r| (r, pids))
+    };
+    drop(guard);
+    result
+}

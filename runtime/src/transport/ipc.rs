@@ -1,0 +1,191 @@
+//! iceoryx2 transport (0.10, pinned): each channel is a pub/sub service
+//! paired with an event service of the same name. A publisher loans a
+//! sample, writes the message in shared memory, sends, then notifies; a
+//! subscriber sleeps in a WaitSet on its listener until notified, drains the
+//! listener and receives. Nodes and WaitSets never install signal handlers
+//! (the runtime handles SIGINT/SIGTERM). Every run lives under its own
+//! `config.global.prefix`, built from `Config::default()` so no config file
+//! from the working directory or home is read.
+
+use super::{monotonic_ns, Publisher, Stamped, Subscriber, TransportError};
+use iceoryx2::port::listener::Listener;
+use iceoryx2::port::notifier::Notifier;
+use iceoryx2::port::publisher::Publisher as IoxPublisher;
+use iceoryx2::port::subscriber::Subscriber as IoxSubscriber;
+use iceoryx2::port::update_connections::UpdateConnections;
+use iceoryx2::prelude::*;
+use std::fmt::Debug;
+use std::time::{Duration, Instant};
+
+/// How a subscriber waits for the next message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WaitStrategy {
+    /// Sleep in the WaitSet until notified (default: no busy loop).
+    Block,
+    /// Poll for up to this long, then sleep (for dedicated cores).
+    SpinThenBlock(Duration),
+}
+
+/// One process's iceoryx2 node under a run's prefix.
+pub struct IpcNode {
+    node: Node<ipc::Service>,
+}
+
+fn err(what: &str, e: impl Debug) -> TransportError {
+    TransportError::Ipc(format!("{what}: {e:?}"))
+}
+
+/// The iceoryx2 configuration of a run: defaults plus the run's prefix.
+pub fn run_config(prefix: &str) -> Result<Config, TransportError> {
+    let mut config = Config::default();
+    config.global.prefix = FileName::new(prefix.as_bytes()).map_err(|e| err("invalid iceoryx2 prefix", e))?;
+    Ok(config)
+}
+
+impl IpcNode {
+    /// Create this process's node (signal handling disabled).
+    pub fn new(prefix: &str, name: &str) -> Result<Self, TransportError> {
+        let config = run_config(prefix)?;
+        let node_name = NodeName::new(name).map_err(|e| err("invalid node name", e))?;
+        let node = NodeBuilder::new()
+            .name(&node_name)
+            .config(&config)
+            .signal_handling_mode(SignalHandlingMode::Disabled)
+            .create::<ipc::Service>()
+            .map_err(|e| err("cannot create iceoryx2 node", e))?;
+        Ok(Self { node })
+    }
+
+    /// The iceoryx2 node.
+    pub fn node(&self) -> &Node<ipc::Service> {
+        &self.node
+    }
+
+    fn service_name(channel: &str) -> Result<ServiceName, TransportError> {
+        ServiceName::new(&format!("finepoint/{channel}")).map_err(|e| err("invalid service name", e))
+    }
+
+    /// A publisher (and its notifier) on `channel`.
+    pub fn publisher<T: ZeroCopySend + Debug + Copy + 'static>(
+        &self,
+        channel: &'static str,
+    ) -> Result<IpcPublisher<T>, TransportError> {
+        let name = Self::service_name(channel)?;
+        let pubsub = self
+            .node
+            .service_builder(&name)
+            .publish_subscribe::<T>()
+            .history_size(0)
+            .subscriber_max_buffer_size(64)
+            .max_subscribers(4)
+            .max_publishers(2)
+            .open_or_create()
+            .map_err(|e| err("cannot open pub/sub service", e))?;
+        let event = self.node.service_builder(&name).event().open_or_create().map_err(|e| err("cannot open event service", e))?;
+        let publisher = pubsub.publisher_builder().create().map_err(|e| err("cannot create publisher", e))?;
+        let notifier = event.notifier_builder().create().map_err(|e| err("cannot create notifier", e))?;
+        publisher.update_connections().map_err(|e| err("cannot connect publisher", e))?;
+        Ok(IpcPublisher { channel, publisher, notifier })
+    }
+
+    /// A subscriber (and its listener) on `channel`.
+    pub fn subscriber<T: ZeroCopySend + Debug + Copy + 'static>(
+        &self,
+        channel: &'static str,
+        wait: WaitStrategy,
+    ) -> Result<IpcSubscriber<T>, TransportError> {
+        let name = Self::service_name(channel)?;
+        let pubsub = self
+            .node
+            .service_builder(&name)
+            .publish_subscribe::<T>()
+            .history_size(0)
+            .subscriber_max_buffer_size(64)
+            .max_subscribers(4)
+            .max_publishers(2)
+            .open_or_create()
+            .map_err(|e| err("cannot open pub/sub service", e))?;
+        let event = self.node.service_builder(&name).event().open_or_create().map_err(|e| err("cannot open event service", e))?;
+        let subscriber = pubsub.subscriber_builder().buffer_size(64).create().map_err(|e| err("cannot create subscriber", e))?;
+        let listener = event.listener_builder().create().map_err(|e| err("cannot create listener", e))?;
+        let waitset = WaitSetBuilder::new()
+            .signal_handling_mode(SignalHandlingMode::Disabled)
+            .create::<ipc::Service>()
+            .map_err(|e| err("cannot create waitset", e))?;
+        Ok(IpcSubscriber { channel, subscriber, listener, waitset, wait })
+    }
+}
+
+/// Sending half of an iceoryx2 channel.
+pub struct IpcPublisher<T: ZeroCopySend + Debug + 'static> {
+    channel: &'static str,
+    publisher: IoxPublisher<ipc::Service, T, ()>,
+    notifier: Notifier<ipc::Service>,
+}
+
+impl<T: ZeroCopySend + Debug + Copy + Stamped + 'static> Publisher<T> for IpcPublisher<T> {
+    fn publish(&mut self, msg: &T) -> Result<(), TransportError> {
+        let mut m = *msg;
+        m.stamp(monotonic_ns());
+        let sample = self.publisher.loan_uninit().map_err(|e| err(self.channel, e))?;
+        let delivered = sample.write_payload(m).send().map_err(|e| err(self.channel, e))?;
+        if delivered == 0 {
+            return Err(TransportError::Disconnected(self.channel));
+        }
+        self.notifier.notify().map_err(|e| err(self.channel, e))?;
+        Ok(())
+    }
+}
+
+/// Receiving half of an iceoryx2 channel.
+pub struct IpcSubscriber<T: ZeroCopySend + Debug + 'static> {
+    channel: &'static str,
+    subscriber: IoxSubscriber<ipc::Service, T, ()>,
+    listener: Listener<ipc::Service>,
+    waitset: WaitSet<ipc::Service>,
+    wait: WaitStrategy,
+}
+
+impl<T: ZeroCopySend + Debug + Copy + 'static> IpcSubscriber<T> {
+    fn try_take(&self) -> Result<Option<T>, TransportError> {
+        Ok(self.subscriber.receive().map_err(|e| err(self.channel, e))?.map(|s| *s.payload()))
+    }
+}
+
+impl<T: ZeroCopySend + Debug + Copy + 'static> Subscriber<T> for IpcSubscriber<T> {
+    fn receive(&mut self, timeout: Duration) -> Result<Option<T>, TransportError> {
+        let start = Instant::now();
+        if let WaitStrategy::SpinThenBlock(spin) = self.wait {
+            while start.elapsed() < spin.min(timeout) {
+                if let Some(m) = self.try_take()? {
+                    return Ok(Some(m));
+                }
+                std::hint::spin_loop();
+            }
+        }
+        let guard = self.waitset.attach_notification(&self.listener).map_err(|e| err(self.channel, e))?;
+        loop {
+            // Drain pending notifications, then look for data.
+            self.listener.try_wait(|_| {}).map_err(|e| err(self.channel, e))?;
+            if let Some(m) = self.try_take()? {
+                return Ok(Some(m));
+            }
+            let left = timeout.saturating_sub(start.elapsed());
+            if left.is_zero() {
+                return Ok(None);
+            }
+            let listener = &self.listener;
+            self.waitset
+                .wait_and_process_once_with_timeout(
+                    |id| {
+                        if id.has_event_from(&guard) {
+                            listener.try_wait(|_| {}).ok();
+                        }
+                        CallbackProgression::Stop
+                    },
+                    left,
+                )
+                .map_err(|e| err(self.channel, e))?;
+        }
+    }
+}

@@ -1,0 +1,92 @@
+//! The iceoryx2 transport between real processes: lockstep over IPC gives
+//! the same digest and trajectory as in-process for every scenario; two runs
+//! at once do not collide; a crashed controller fails the run with a clear
+//! message instead of hanging; nothing of a run's prefix is left in /dev/shm.
+
+use finepoint_runtime::commands::run::{execute, RunOutcome, Transport};
+use finepoint_runtime::process::{prefix_files, unique_prefix};
+use finepoint_runtime::scenario::{load_scenario, Scenario};
+use finepoint_runtime::scheduler::{IpcOptions, Mode};
+use finepoint_runtime::transport::ipc::WaitStrategy;
+use std::path::{Path, PathBuf};
+
+fn scenario(name: &str) -> Scenario {
+    load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs").join(format!("{name}.toml"))).unwrap()
+}
+
+/// An iceoryx2 transport with its own prefix (returned, to check cleanup).
+fn ipc(wait: WaitStrategy) -> (Transport, String) {
+    let prefix = unique_prefix();
+    (
+        Transport::Ipc(IpcOptions {
+            exe: PathBuf::from(env!("CARGO_BIN_EXE_finepoint")),
+            wait,
+            stop: None,
+            prefix: Some(prefix.clone()),
+        }),
+        prefix,
+    )
+}
+
+fn run(scn: &Scenario, t: &Transport) -> RunOutcome {
+    execute(scn, t, Mode::Lockstep).unwrap_or_else(|e| panic!("{}: {e}", scn.name))
+}
+
+fn assert_no_leftovers(prefix: &str) {
+    let left = prefix_files(prefix);
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+#[test]
+fn ipc_equals_inproc_for_every_scenario() {
+    for name in ["paper-demo", "fine-guidance-85mm", "slew", "lqr-baseline"] {
+        let mut scn = scenario(name);
+        scn.clock.duration_s = 120.0;
+        let a = run(&scn, &Transport::Inproc);
+        let (t, prefix) = ipc(WaitStrategy::Block);
+        let b = run(&scn, &t);
+        assert_no_leftovers(&prefix);
+        assert_eq!(a.summary.digest, b.summary.digest, "{name}");
+        assert_eq!(b.summary.transport, "iceoryx2");
+        assert_ne!(b.summary.processes.estimator, b.summary.processes.scheduler);
+        assert_ne!(b.summary.processes.controller, b.summary.processes.estimator);
+        for (x, y) in a.metrics.iter().zip(&b.metrics) {
+            assert_eq!(x.los_err_rad.to_bits(), y.los_err_rad.to_bits(), "{name}");
+        }
+        for h in ["sensors_to_estimator", "estimator_to_controller", "controller_to_scheduler", "end_to_end"] {
+            assert_eq!(b.summary.latency[h].count, b.summary.ticks, "{name}: {h}");
+        }
+    }
+}
+
+#[test]
+fn two_runs_at_once_do_not_collide() {
+    let mut scn = scenario("paper-demo");
+    scn.clock.duration_s = 200.0;
+    let (ta, pa) = ipc(WaitStrategy::Block);
+    let (tb, pb) = ipc(WaitStrategy::SpinThenBlock(std::time::Duration::from_micros(50)));
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| run(&scn, &ta));
+        let b = s.spawn(|| run(&scn, &tb));
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert_eq!(a.summary.digest, b.summary.digest);
+    assert_ne!(a.summary.processes.estimator, b.summary.processes.estimator);
+    assert_no_leftovers(&pa);
+    assert_no_leftovers(&pb);
+}
+
+#[test]
+fn a_crashed_controller_fails_the_run_clearly() {
+    let mut scn = scenario("paper-demo");
+    scn.timing.controller_exit_at_tick = Some(30);
+    let start = std::time::Instant::now();
+    let (t, prefix) = ipc(WaitStrategy::Block);
+    let err = match execute(&scn, &t, Mode::Lockstep) {
+        Ok(_) => panic!("the run should fail"),
+        Err(e) => e.to_string(),
+    };
+    assert!(err.contains("controller") && err.contains("died"), "{err}");
+    assert!(start.elapsed().as_secs() < 10, "took {:?}", start.elapsed());
+    assert_no_leftovers(&prefix);
+}

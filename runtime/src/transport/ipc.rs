@@ -17,6 +17,9 @@ use iceoryx2::prelude::*;
 use std::fmt::Debug;
 use std::time::{Duration, Instant};
 
+type PubSubFactory<T> = iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, ()>;
+type EventFactory = iceoryx2::service::port_factory::event::PortFactory<ipc::Service>;
+
 /// How a subscriber waits for the next message.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum WaitStrategy {
@@ -65,11 +68,11 @@ impl IpcNode {
         ServiceName::new(&format!("finepoint/{channel}")).map_err(|e| err("invalid service name", e))
     }
 
-    /// A publisher (and its notifier) on `channel`.
-    pub fn publisher<T: ZeroCopySend + Debug + Copy + 'static>(
+    /// The pub/sub service of `channel` and its paired event service.
+    fn services<T: ZeroCopySend + Debug + Copy + 'static>(
         &self,
-        channel: &'static str,
-    ) -> Result<IpcPublisher<T>, TransportError> {
+        channel: &str,
+    ) -> Result<(PubSubFactory<T>, EventFactory), TransportError> {
         let name = Self::service_name(channel)?;
         let pubsub = self
             .node
@@ -82,6 +85,15 @@ impl IpcNode {
             .open_or_create()
             .map_err(|e| err("cannot open pub/sub service", e))?;
         let event = self.node.service_builder(&name).event().open_or_create().map_err(|e| err("cannot open event service", e))?;
+        Ok((pubsub, event))
+    }
+
+    /// A publisher (and its notifier) on `channel`.
+    pub fn publisher<T: ZeroCopySend + Debug + Copy + 'static>(
+        &self,
+        channel: &'static str,
+    ) -> Result<IpcPublisher<T>, TransportError> {
+        let (pubsub, event) = self.services::<T>(channel)?;
         let publisher = pubsub.publisher_builder().create().map_err(|e| err("cannot create publisher", e))?;
         let notifier = event.notifier_builder().create().map_err(|e| err("cannot create notifier", e))?;
         publisher.update_connections().map_err(|e| err("cannot connect publisher", e))?;
@@ -94,18 +106,7 @@ impl IpcNode {
         channel: &'static str,
         wait: WaitStrategy,
     ) -> Result<IpcSubscriber<T>, TransportError> {
-        let name = Self::service_name(channel)?;
-        let pubsub = self
-            .node
-            .service_builder(&name)
-            .publish_subscribe::<T>()
-            .history_size(0)
-            .subscriber_max_buffer_size(64)
-            .max_subscribers(4)
-            .max_publishers(2)
-            .open_or_create()
-            .map_err(|e| err("cannot open pub/sub service", e))?;
-        let event = self.node.service_builder(&name).event().open_or_create().map_err(|e| err("cannot open event service", e))?;
+        let (pubsub, event) = self.services::<T>(channel)?;
         let subscriber = pubsub.subscriber_builder().buffer_size(64).create().map_err(|e| err("cannot create subscriber", e))?;
         let listener = event.listener_builder().create().map_err(|e| err("cannot create listener", e))?;
         let waitset = WaitSetBuilder::new()

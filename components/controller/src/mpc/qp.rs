@@ -36,10 +36,11 @@ fn push_block<const R: usize, const C: usize>(
 ) {
     for i in 0..R {
         for j in 0..C {
-            if upper_only && row0 + i > col0 + j {
+            // P and A never change after construction (only b is updated),
+            // so exact zeros are left out: a sparser KKT system factors faster.
+            if (upper_only && row0 + i > col0 + j) || m[(i, j)] == 0.0 {
                 continue;
             }
-            // Structural entries are kept even when zero, so the pattern is fixed.
             trip.0.push(row0 + i);
             trip.1.push(col0 + j);
             trip.2.push(m[(i, j)]);

@@ -1,7 +1,7 @@
 //! The finepoint command line: argument parsing and dispatch, nothing else.
 
 use clap::{Args, Parser, Subcommand};
-use finepoint_runtime::commands::{disturbances, run, sensing};
+use finepoint_runtime::commands::{disturbances, replay, run, sensing};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::process::{run_child, Role};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
@@ -24,6 +24,10 @@ struct Cli {
 enum Command {
     /// Run a closed-loop scenario (plant, sensors, MEKF, MPC/LQR) and report pointing
     Run(RunArgs),
+    /// Replay a recorded run and compare every estimate and command bit for bit
+    Replay(ReplayArgs),
+    /// Print a record log's header and per-channel counts, or export it as CSV
+    Log(LogArgs),
     /// Photon- and detector-noise sensing budget of the telescope guide-star sensor
     Sensing(SensingArgs),
     /// Monte Carlo spectrum of the environmental disturbance torques
@@ -90,6 +94,30 @@ struct RunArgs {
     /// Print summary.json to stdout instead of the text summary
     #[arg(long)]
     json: bool,
+    /// Record every message of the run into this log (FILE.fplog)
+    #[arg(long)]
+    record: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+struct ReplayArgs {
+    /// The log written by `run --record`
+    log: PathBuf,
+    /// Also re-run plant and sensors from the recorded seeds and compare the sensor samples
+    #[arg(long)]
+    full: bool,
+    /// How the replayed estimator and controller are connected
+    #[arg(long, value_enum, default_value = "ipc")]
+    transport: TransportArg,
+}
+
+#[derive(Debug, Args)]
+struct LogArgs {
+    /// The log written by `run --record`
+    log: PathBuf,
+    /// Export each channel as CSV into this directory
+    #[arg(long)]
+    csv: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -145,8 +173,31 @@ struct DisturbancesArgs {
     json: bool,
 }
 
-fn dispatch(cli: Cli) -> anyhow::Result<()> {
+fn ipc_options(spin_us: u64, stop: Option<Arc<AtomicBool>>) -> anyhow::Result<IpcOptions> {
+    let wait = if spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(spin_us)) };
+    Ok(IpcOptions { exe: std::env::current_exe()?, wait, stop, prefix: None })
+}
+
+fn stop_flag() -> anyhow::Result<Arc<AtomicBool>> {
+    let stop = Arc::new(AtomicBool::new(false));
+    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(sig, Arc::clone(&stop))?;
+    }
+    Ok(stop)
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
+        Command::Replay(a) => {
+            let transport = match a.transport {
+                TransportArg::Inproc => run::Transport::Inproc,
+                TransportArg::Ipc => run::Transport::Ipc(ipc_options(0, Some(stop_flag()?))?),
+            };
+            if !replay::run_replay(&a.log, &transport, a.full)? {
+                return Ok(ExitCode::FAILURE);
+            }
+        }
+        Command::Log(a) => replay::run_log(&a.log, a.csv.as_ref())?,
         Command::Run(a) => {
             if !(a.speedup.is_finite() && a.speedup > 0.0) {
                 anyhow::bail!("`--speedup` = {} is not allowed: a finite number > 0", a.speedup);
@@ -167,7 +218,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
                 ModeArg::Lockstep => Mode::Lockstep,
                 ModeArg::Paced => Mode::Paced { speedup: a.speedup },
             };
-            run::run(&run::RunRequest { scenario: a.scenario, transport, mode, out: a.out, json: a.json })?
+            run::run(&run::RunRequest { scenario: a.scenario, transport, mode, out: a.out, json: a.json, record: a.record })?
         }
         Command::Node(a) => {
             let role = match a.role {
@@ -201,12 +252,12 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
             json: a.json,
         })?,
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 fn main() -> ExitCode {
     match dispatch(Cli::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

@@ -17,6 +17,7 @@ pub mod plant_sim;
 pub mod plot;
 pub mod process;
 pub mod progress;
+pub mod record;
 pub mod run_report;
 pub mod scenario;
 pub mod scheduler;

@@ -1,6 +1,8 @@
 //! finepoint-msgs: the wire contract between the scheduler, the estimator
 //! and the controller — `#[repr(C)]`, `Copy`, fixed-size messages that
-//! iceoryx2 can move through shared memory without serialisation.
+//! iceoryx2 can move through shared memory without serialisation. They are
+//! also `bytemuck::Pod` (no padding, every bit pattern valid), which is how
+//! the record log stores them byte for byte.
 //!
 //! Every message carries its `tick` and simulation time `t_ns`, and
 //! wall-clock monotonic stamps taken at publish. The stamps are timing,
@@ -21,14 +23,53 @@
 //! assert_eq!(ba, bb); // ... behaviour does not.
 //! ```
 
+use bytemuck::{Pod, Zeroable};
 use iceoryx2::prelude::ZeroCopySend;
 
 /// Number of error states of the estimator (δθ, δω, δb, δτ, δτ̇).
 pub const ERROR_STATES: usize = 15;
 
+/// The type of a deterministic field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldKind {
+    /// Unsigned 64-bit integer.
+    U64,
+    /// Unsigned 32-bit integer.
+    U32,
+    /// 64-bit float.
+    F64,
+}
+
+impl FieldKind {
+    /// Bytes per element.
+    pub fn size(self) -> usize {
+        match self {
+            FieldKind::U64 | FieldKind::F64 => 8,
+            FieldKind::U32 => 4,
+        }
+    }
+}
+
+/// One field of a message's deterministic encoding: name, kind, element count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FieldSpec {
+    /// Field name as in the struct.
+    pub name: &'static str,
+    /// Element type.
+    pub kind: FieldKind,
+    /// Number of elements (1 for scalars).
+    pub count: usize,
+}
+
+const fn field(name: &'static str, kind: FieldKind, count: usize) -> FieldSpec {
+    FieldSpec { name, kind, count }
+}
+
 /// Writes the behaviour-defining fields of a message (no timing stamps) as
-/// little-endian bytes, in declaration order.
+/// little-endian bytes, in the order and layout [`Deterministic::FIELDS`] lists.
 pub trait Deterministic {
+    /// The deterministic fields, in encoding order.
+    const FIELDS: &'static [FieldSpec];
     /// Append the deterministic bytes to `out`.
     fn write_deterministic(&self, out: &mut Vec<u8>);
 }
@@ -41,7 +82,7 @@ fn put_f64s(out: &mut Vec<u8>, v: &[f64]) {
 
 /// Sensor samples taken from the plant state at t_k (scheduler → estimator).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
 #[type_name("finepoint::SensorSample::v1")]
 pub struct SensorSample {
     /// Control tick k.
@@ -81,6 +122,16 @@ impl Default for SensorSample {
 }
 
 impl Deterministic for SensorSample {
+    const FIELDS: &'static [FieldSpec] = &[
+        field("tick", FieldKind::U64, 1),
+        field("t_ns", FieldKind::U64, 1),
+        field("gyro_rad_s", FieldKind::F64, 3),
+        field("star_tracker_q_bn", FieldKind::F64, 4),
+        field("telescope_los_rad", FieldKind::F64, 2),
+        field("telescope_valid", FieldKind::U32, 1),
+        field("star_tracker_valid", FieldKind::U32, 1),
+        field("applied_torque_b_nm", FieldKind::F64, 3),
+    ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
         out.extend_from_slice(&self.t_ns.to_le_bytes());
@@ -95,7 +146,7 @@ impl Deterministic for SensorSample {
 
 /// The estimator's state estimate at t_k (estimator → controller, scheduler).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend)]
+#[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
 #[type_name("finepoint::Estimate::v1")]
 pub struct Estimate {
     /// Control tick k.
@@ -147,6 +198,17 @@ impl Default for Estimate {
 }
 
 impl Deterministic for Estimate {
+    const FIELDS: &'static [FieldSpec] = &[
+        field("tick", FieldKind::U64, 1),
+        field("t_ns", FieldKind::U64, 1),
+        field("valid", FieldKind::U32, 1),
+        field("q_bn", FieldKind::F64, 4),
+        field("omega_b_rad_s", FieldKind::F64, 3),
+        field("gyro_bias_rad_s", FieldKind::F64, 3),
+        field("torque_b_nm", FieldKind::F64, 3),
+        field("torque_rate_b_nm_s", FieldKind::F64, 3),
+        field("covariance", FieldKind::F64, ERROR_STATES * ERROR_STATES),
+    ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
         out.extend_from_slice(&self.t_ns.to_le_bytes());
@@ -176,7 +238,7 @@ pub mod status {
 
 /// The torque command for [t_k, t_k+1) (controller → scheduler).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend, Pod, Zeroable)]
 #[type_name("finepoint::Command::v1")]
 pub struct Command {
     /// Control tick k.
@@ -204,6 +266,14 @@ pub struct Command {
 }
 
 impl Deterministic for Command {
+    const FIELDS: &'static [FieldSpec] = &[
+        field("tick", FieldKind::U64, 1),
+        field("t_ns", FieldKind::U64, 1),
+        field("torque_b_nm", FieldKind::F64, 3),
+        field("iterations", FieldKind::U32, 1),
+        field("status", FieldKind::U32, 1),
+        field("fallback", FieldKind::U32, 1),
+    ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
         out.extend_from_slice(&self.t_ns.to_le_bytes());

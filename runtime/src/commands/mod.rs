@@ -2,6 +2,7 @@
 //! the human summary. `src/main.rs` only parses arguments and dispatches here.
 
 pub mod disturbances;
+pub mod replay;
 pub mod run;
 pub mod sensing;
 
@@ -26,4 +27,10 @@ pub enum CommandError {
     /// The run failed.
     #[error(transparent)]
     Run(#[from] crate::scheduler::RunError),
+    /// A log could not be read.
+    #[error(transparent)]
+    Log(#[from] crate::record::LogError),
+    /// A replay could not run.
+    #[error(transparent)]
+    Replay(#[from] crate::record::ReplayError),
 }

@@ -2,6 +2,7 @@
 
 use super::CommandError;
 use crate::output::OutputDir;
+use crate::record::{LogHeader, LogWriter};
 use crate::run_report::{
     digest_records, pointing_plot, tick_metrics, trajectory_rows, Latency, Processes, RunSummary, TickMetrics,
 };
@@ -48,6 +49,8 @@ pub struct RunRequest {
     pub out: Option<PathBuf>,
     /// Print summary.json instead of the text summary.
     pub json: bool,
+    /// Record every message into this log.
+    pub record: Option<PathBuf>,
 }
 
 /// A finished run: its records, metrics, latency and summary.
@@ -66,13 +69,23 @@ pub struct RunOutcome {
 
 /// Run a loaded scenario and summarise it (no files written).
 pub fn execute(scn: &Scenario, transport: &Transport, mode: Mode) -> Result<RunOutcome, CommandError> {
+    execute_with(scn, transport, mode, &mut |_| Ok(()))
+}
+
+/// As [`execute`], with `on_tick` called for every finished tick (recording).
+pub fn execute_with(
+    scn: &Scenario,
+    transport: &Transport,
+    mode: Mode,
+    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), crate::scheduler::RunError>,
+) -> Result<RunOutcome, CommandError> {
     let (records, processes) = match transport {
         Transport::Inproc => {
             let pid = std::process::id();
-            (run_inproc(scn, mode)?, Processes { scheduler: pid, estimator: pid, controller: pid })
+            (run_inproc(scn, mode, on_tick)?, Processes { scheduler: pid, estimator: pid, controller: pid })
         }
         Transport::Ipc(opts) => {
-            let (r, p) = run_ipc(scn, mode, opts)?;
+            let (r, p) = run_ipc(scn, mode, opts, on_tick)?;
             (r, Processes { scheduler: p.scheduler, estimator: p.estimator, controller: p.controller })
         }
     };
@@ -156,15 +169,46 @@ fn print_summary(s: &RunSummary) {
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
     let scn = load_scenario(&r.scenario)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
-    let o = execute(&scn, &r.transport, r.mode)?;
+    let mut writer = match &r.record {
+        Some(path) => {
+            let header = LogHeader {
+                finepoint_version: env!("CARGO_PKG_VERSION").to_string(),
+                scenario_name: scn.name.clone(),
+                scenario_toml: toml::to_string(&scn)
+                    .map_err(|e| CommandError::Usage(format!("cannot serialise the scenario: {e}")))?,
+                seed: scn.seed,
+                transport: r.transport.name().to_string(),
+                mode: match r.mode {
+                    Mode::Lockstep => "lockstep".into(),
+                    Mode::Paced { speedup } => format!("paced x{speedup}"),
+                },
+            };
+            Some(
+                LogWriter::create(path, &header)
+                    .map_err(|e| CommandError::Usage(format!("cannot create {}: {e}", path.display())))?,
+            )
+        }
+        None => None,
+    };
+    let mut on_tick = |t: &TickRecord| match writer.as_mut() {
+        Some(w) => w.write_tick(t).map_err(|e| crate::scheduler::RunError::Record(e.to_string())),
+        None => Ok(()),
+    };
+    let o = execute_with(&scn, &r.transport, r.mode, &mut on_tick)?;
     let rows = trajectory_rows(&o.records, &o.metrics);
-    let written = vec![
+    let mut written = vec![
         out.write_csv("trajectory.csv", &rows)?,
         pointing_plot(&rows, &format!("{}: line-of-sight error, {} ticks", scn.name, rows.len()), &out)?,
         o.latency.write_hgrm(&out, scn.clock.duration_s)?,
         o.latency.write_svg(&out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
         out.write_json("summary.json", &o.summary)?,
     ];
+    if let Some(w) = writer {
+        let records = w.records();
+        let path = w.finish().map_err(|e| CommandError::Usage(format!("cannot finish the record log: {e}")))?;
+        eprintln!("recorded {records} records");
+        written.push(path);
+    }
     if r.json {
         println!("{}", serde_json::to_string_pretty(&o.summary).expect("summary serialises"));
     } else {

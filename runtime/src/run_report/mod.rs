@@ -7,7 +7,7 @@ mod metrics;
 mod summary;
 mod trajectory;
 
-pub use digest::digest_records;
+pub use digest::{digest_log, digest_records};
 pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS};
 pub use metrics::{tick_metrics, TickMetrics};
 pub use summary::{MpcSummary, Processes, RunSummary, SolveTimes};

@@ -33,6 +33,8 @@ pub struct TickTiming {
     pub command_received_mono_ns: u64,
     /// Whether the command missed its deadline (the last one was held).
     pub missed: bool,
+    /// Whether no estimate arrived in time (a stand-in with valid = 0 was recorded).
+    pub estimate_missing: bool,
 }
 
 /// Everything that happened in one tick.
@@ -52,18 +54,30 @@ pub struct TickRecord {
     pub timing: TickTiming,
 }
 
-/// Options of a drive.
-pub struct DriveOptions<'a> {
-    /// Lockstep or paced.
-    pub mode: Mode,
+/// The scheduler's side of a run, whatever the transport.
+pub struct Ports<'a> {
+    /// Publishes sensor samples.
+    pub sensors: &'a mut dyn Publisher<SensorSample>,
+    /// Observes the estimator's output.
+    pub estimates: &'a mut dyn Subscriber<Estimate>,
+    /// Receives the controller's output.
+    pub commands: &'a mut dyn Subscriber<Command>,
     /// Called while waiting; returns an error when a peer is known dead.
     pub liveness: &'a mut dyn FnMut() -> Result<(), RunError>,
     /// Set by a signal handler to stop the run.
     pub stop: Option<&'a AtomicBool>,
 }
 
+/// Options of a drive.
+pub struct DriveOptions<'a> {
+    /// Lockstep or paced.
+    pub mode: Mode,
+    /// Called with every finished tick (the recorder writes it to the log).
+    pub on_tick: &'a mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+}
+
 /// Receive the message for `tick` before `deadline_ns`, discarding stale ones.
-fn receive_for<T: Ticked, S: Subscriber<T>>(
+pub(crate) fn receive_for<T: Ticked, S: Subscriber<T> + ?Sized>(
     sub: &mut S,
     channel: &'static str,
     tick: u64,
@@ -93,18 +107,8 @@ fn receive_for<T: Ticked, S: Subscriber<T>>(
 }
 
 /// Drive the plant over any transport's scheduler-side ports.
-pub fn drive<PS, SE, SC>(
-    scn: &Scenario,
-    opts: DriveOptions<'_>,
-    sensors: &mut PS,
-    estimates: &mut SE,
-    commands: &mut SC,
-) -> Result<Vec<TickRecord>, RunError>
-where
-    PS: Publisher<SensorSample>,
-    SE: Subscriber<Estimate>,
-    SC: Subscriber<Command>,
-{
+pub fn drive(scn: &Scenario, opts: DriveOptions<'_>, ports: Ports<'_>) -> Result<Vec<TickRecord>, RunError> {
+    let Ports { sensors, estimates, commands, liveness, stop } = ports;
     let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
     let mut records = Vec::with_capacity(scn.ticks() as usize);
     let period_wall_ns = match opts.mode {
@@ -115,7 +119,7 @@ where
     let t0 = monotonic_ns() + 2 * period_wall_ns;
     let mut held = Vector3::zeros();
     for k in 0..scn.ticks() {
-        if opts.stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
+        if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
             sensors.publish(&SensorSample::stop()).ok();
             return Err(RunError::Interrupted { tick: k });
         }
@@ -131,7 +135,7 @@ where
         let (sample, truth) = plant.sample();
         timing.release_mono_ns = monotonic_ns();
         sensors.publish(&sample)?;
-        let command = match receive_for(commands, "controller", k, deadline, opts.liveness)? {
+        let command = match receive_for(commands, "controller", k, deadline, liveness)? {
             Some(c) => {
                 timing.command_received_mono_ns = monotonic_ns();
                 held = Vector3::from(c.torque_b_nm);
@@ -144,15 +148,15 @@ where
         };
         // The estimate for k was published before the controller could answer.
         let est_deadline = deadline.map(|d| d + period_wall_ns - budget_ns);
-        let estimate = receive_for(estimates, "estimator", k, est_deadline, opts.liveness)?.unwrap_or(Estimate {
-            tick: k,
-            t_ns: sample.t_ns,
-            ..Default::default()
-        });
+        let estimate = receive_for(estimates, "estimator", k, est_deadline, liveness)?;
+        timing.estimate_missing = estimate.is_none();
+        let estimate = estimate.unwrap_or(Estimate { tick: k, t_ns: sample.t_ns, ..Default::default() });
         let applied_b_nm = plant.advance(&held);
         let mut sample = sample;
         sample.publish_mono_ns = timing.release_mono_ns;
-        records.push(TickRecord { truth, sample, estimate, command, applied_b_nm, timing });
+        let record = TickRecord { truth, sample, estimate, command, applied_b_nm, timing };
+        (opts.on_tick)(&record)?;
+        records.push(record);
     }
     sensors.publish(&SensorSample::stop())?;
     Ok(records)

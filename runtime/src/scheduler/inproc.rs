@@ -1,14 +1,15 @@
-//! Lockstep or paced run with the estimator and controller on their own
-//! threads, connected by in-process channels.
+//! In-process nodes: the estimator and controller on their own threads,
+//! connected by crossbeam channels.
 
-use super::{drive, DriveOptions, Mode, RunError, TickRecord, PEER_TIMEOUT};
+use super::{drive, DriveOptions, Mode, Ports, RunError, TickRecord, PEER_TIMEOUT};
 use crate::nodes::{run_node, ControllerNode, EstimatorNode, NodeError};
 use crate::scenario::Scenario;
 use crate::transport::inproc;
 use finepoint_msgs::{Command, Estimate, SensorSample};
 
-/// Run `scn` in-process.
-pub fn run_inproc(scn: &Scenario, mode: Mode) -> Result<Vec<TickRecord>, RunError> {
+/// Start the nodes of `scn` on threads, hand the scheduler's ports to `f`,
+/// then stop the nodes; a node's own failure wins over a scheduler timeout.
+pub fn with_inproc_nodes<R>(scn: &Scenario, f: impl FnOnce(Ports<'_>) -> Result<R, RunError>) -> Result<R, RunError> {
     let mut est_node = EstimatorNode::from_scenario(scn).map_err(|e| RunError::Build(e.to_string()))?;
     let mut ctl_node = ControllerNode::from_scenario(scn).map_err(|e| RunError::Build(e.to_string()))?;
     let (mut sensors_tx, mut sensors_rx) = inproc::channel::<SensorSample>("sensors");
@@ -27,12 +28,17 @@ pub fn run_inproc(scn: &Scenario, mode: Mode) -> Result<Vec<TickRecord>, RunErro
             })
         });
         let mut alive = || Ok(());
-        let opts = DriveOptions { mode, liveness: &mut alive, stop: None };
-        let result = drive(scn, opts, &mut sensors_tx, &mut est_rx_sched, &mut cmd_rx);
+        let ports = Ports {
+            sensors: &mut sensors_tx,
+            estimates: &mut est_rx_sched,
+            commands: &mut cmd_rx,
+            liveness: &mut alive,
+            stop: None,
+        };
+        let result = f(ports);
         drop(sensors_tx);
         let est_res = est.join().expect("estimator thread panicked");
         let ctl_res = ctl.join().expect("controller thread panicked");
-        // A node's own failure explains a scheduler timeout better than the timeout does.
         match (result, est_res, ctl_res) {
             (Ok(r), Ok(_), Ok(_)) => Ok(r),
             (_, Err(e), _) | (_, _, Err(e)) if !matches!(e, NodeError::Transport(_)) => Err(e.into()),
@@ -40,4 +46,13 @@ pub fn run_inproc(scn: &Scenario, mode: Mode) -> Result<Vec<TickRecord>, RunErro
             (Ok(_), Err(e), _) | (Ok(_), _, Err(e)) => Err(e.into()),
         }
     })
+}
+
+/// Run `scn` in-process; `on_tick` sees every finished tick.
+pub fn run_inproc(
+    scn: &Scenario,
+    mode: Mode,
+    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+) -> Result<Vec<TickRecord>, RunError> {
+    with_inproc_nodes(scn, |ports| drive(scn, DriveOptions { mode, on_tick }, ports))
 }

@@ -1,7 +1,7 @@
 //! A run over iceoryx2: the scheduler in this process, the estimator and the
 //! controller as child processes, each run under its own prefix.
 
-use super::{drive, DriveOptions, Mode, RunError, TickRecord};
+use super::{drive, DriveOptions, Mode, Ports, RunError, TickRecord};
 use crate::process::{unique_prefix, ChildNode, ChildSet, PrefixGuard};
 use crate::scenario::Scenario;
 use crate::transport::ipc::{IpcNode, WaitStrategy};
@@ -35,8 +35,24 @@ pub struct Pids {
     pub controller: u32,
 }
 
-/// Run `scn` with the nodes in separate processes; returns the records and pids.
-pub fn run_ipc(scn: &Scenario, mode: Mode, opts: &IpcOptions) -> Result<(Vec<TickRecord>, Pids), RunError> {
+/// Run `scn` with the nodes in separate processes; `on_tick` sees every
+/// finished tick. Returns the records and the pids.
+pub fn run_ipc(
+    scn: &Scenario,
+    mode: Mode,
+    opts: &IpcOptions,
+    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+) -> Result<(Vec<TickRecord>, Pids), RunError> {
+    with_ipc_nodes(scn, opts, |ports| drive(scn, DriveOptions { mode, on_tick }, ports))
+}
+
+/// Start the node processes of `scn`, hand the scheduler's ports to `f`,
+/// then stop the children and remove every file of the run's prefix.
+pub fn with_ipc_nodes<R>(
+    scn: &Scenario,
+    opts: &IpcOptions,
+    f: impl FnOnce(Ports<'_>) -> Result<R, RunError>,
+) -> Result<(R, Pids), RunError> {
     let guard = PrefixGuard::new(opts.prefix.clone().unwrap_or_else(unique_prefix));
     let prefix = guard.prefix().to_string();
     let toml = toml::to_string(scn).map_err(|e| RunError::Build(format!("cannot serialise the scenario: {e}")))?;
@@ -59,12 +75,18 @@ pub fn run_ipc(scn: &Scenario, mode: Mode, opts: &IpcOptions) -> Result<(Vec<Tic
             controller: children.pid("controller").unwrap_or(0),
         };
         let mut alive = || children.check_alive();
-        let drive_opts = DriveOptions { mode, liveness: &mut alive, stop: opts.stop.as_deref() };
-        let records = drive(scn, drive_opts, &mut sensors, &mut estimates, &mut commands);
+        let ports = Ports {
+            sensors: &mut sensors,
+            estimates: &mut estimates,
+            commands: &mut commands,
+            liveness: &mut alive,
+            stop: opts.stop.as_deref(),
+        };
+        let result = f(ports);
         for c in &mut children.nodes {
             c.finish(Duration::from_secs(5));
         }
-        records.map(|r| (r, pids))
+        result.map(|r| (r, pids))
     };
     drop(guard);
     result

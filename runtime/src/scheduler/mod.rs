@@ -11,9 +11,10 @@ mod inproc;
 mod ipc;
 
 pub use clock::sleep_until_mono_ns;
-pub use drive::{drive, DriveOptions, Mode, TickRecord, TickTiming};
-pub use inproc::run_inproc;
-pub use ipc::{run_ipc, IpcOptions};
+pub(crate) use drive::receive_for;
+pub use drive::{drive, DriveOptions, Mode, Ports, TickRecord, TickTiming};
+pub use inproc::{run_inproc, with_inproc_nodes};
+pub use ipc::{run_ipc, with_ipc_nodes, IpcOptions, Pids};
 
 use crate::nodes::NodeError;
 use crate::transport::TransportError;
@@ -70,6 +71,9 @@ pub enum RunError {
         /// What went wrong.
         message: String,
     },
+    /// The log could not be written.
+    #[error("cannot write the record log: {0}")]
+    Record(String),
     /// SIGINT or SIGTERM arrived.
     #[error("interrupted at tick {tick}; children stopped, shared memory removed")]
     Interrupted {

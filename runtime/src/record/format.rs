@@ -1,0 +1,86 @@
+//! The log's header, channels and fixed payload sizes.
+
+use bytemuck::{Pod, Zeroable};
+use finepoint_msgs::{Command, Estimate, SensorSample};
+use serde::{Deserialize, Serialize};
+
+/// First bytes of every log.
+pub const MAGIC: [u8; 8] = *b"FPLOG\0\r\n";
+/// The format version this build writes and reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// What the header records about the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LogHeader {
+    /// Version of finepoint that wrote the log.
+    pub finepoint_version: String,
+    /// Scenario name.
+    pub scenario_name: String,
+    /// The full scenario as resolved TOML.
+    pub scenario_toml: String,
+    /// The scenario seed (every random stream derives from it).
+    pub seed: u64,
+    /// "iceoryx2" or "inproc".
+    pub transport: String,
+    /// "lockstep" or "paced".
+    pub mode: String,
+}
+
+/// A record's channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Channel {
+    /// SensorSample.
+    Sensors = 1,
+    /// Estimate.
+    Estimate = 2,
+    /// Command (as used by the scheduler; a HELD stand-in after a miss).
+    Command = 3,
+    /// What the actuator applied.
+    Applied = 4,
+}
+
+impl Channel {
+    /// From the byte on disk.
+    pub fn from_u8(v: u8) -> Option<Self> {
+        [Channel::Sensors, Channel::Estimate, Channel::Command, Channel::Applied].into_iter().find(|c| *c as u8 == v)
+    }
+
+    /// Payload size of the channel, bytes.
+    pub fn payload_len(self) -> usize {
+        match self {
+            Channel::Sensors => std::mem::size_of::<SensorSample>(),
+            Channel::Estimate => std::mem::size_of::<Estimate>(),
+            Channel::Command => std::mem::size_of::<Command>(),
+            Channel::Applied => std::mem::size_of::<Applied>(),
+        }
+    }
+
+    /// Name used in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Channel::Sensors => "sensors",
+            Channel::Estimate => "estimate",
+            Channel::Command => "command",
+            Channel::Applied => "applied",
+        }
+    }
+}
+
+/// The applied torque of a tick and what was missing.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct Applied {
+    /// Torque applied over [t_k, t_k+1), N·m.
+    pub torque_b_nm: [f64; 3],
+    /// Bit 0: the command missed its deadline; bit 1: no estimate arrived in time.
+    pub flags: u32,
+    /// Padding (0).
+    pub reserved: u32,
+}
+
+impl Applied {
+    /// The command missed its deadline.
+    pub const COMMAND_MISSED: u32 = 1;
+    /// No estimate arrived in time.
+    pub const ESTIMATE_MISSING: u32 = 2;
+}

@@ -1,0 +1,29 @@
+//! Record and replay: one versioned binary log per run, holding the
+//! resolved scenario and seeds in its header and every message of every
+//! channel as framed, checksummed records, written as the run goes.
+//!
+//! Layout (little-endian):
+//!
+//! ```text
+//! header : magic "FPLOG\0\r\n" | version u32 | len u32 | JSON (len bytes) | crc32 u32
+//! record : channel u8 | tick u64 | len u32 | payload (len bytes) | crc32 u32
+//! ```
+//!
+//! Payloads are the `#[repr(C)]` messages byte for byte (timing stamps
+//! included; comparisons use only their deterministic fields). Each tick
+//! writes sensors, estimate, command, then applied (the torque the actuator
+//! applied and whether the command or estimate missed its deadline).
+
+mod diff;
+mod export;
+mod format;
+mod reader;
+mod replay;
+mod writer;
+
+pub use diff::{first_difference, Difference};
+pub use export::export_csv;
+pub use format::{Applied, Channel, LogHeader, FORMAT_VERSION, MAGIC};
+pub use reader::{read_log, read_log_prefix, Log, LogError, LoggedTick};
+pub use replay::{replay, ReplayError, ReplayReport};
+pub use writer::LogWriter;

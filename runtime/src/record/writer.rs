@@ -1,0 +1,78 @@
+//! Writing a log as the run goes: buffered, flushed and renamed into place
+//! at the end. Until then the records go to `FILE.partial`, which after a
+//! crash holds a readable prefix — and an existing FILE is never clobbered
+//! by a run that did not finish.
+
+use super::format::{Applied, Channel, LogHeader, FORMAT_VERSION, MAGIC};
+use crate::scheduler::TickRecord;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// An open log.
+pub struct LogWriter {
+    out: BufWriter<File>,
+    partial: PathBuf,
+    path: PathBuf,
+    records: u64,
+}
+
+impl LogWriter {
+    /// Start a log at `path` with `header`.
+    pub fn create(path: &Path, header: &LogHeader) -> std::io::Result<Self> {
+        let mut partial = path.as_os_str().to_owned();
+        partial.push(".partial");
+        let partial = PathBuf::from(partial);
+        let mut out = BufWriter::new(File::create(&partial)?);
+        let json = serde_json::to_vec(header).expect("the header serialises");
+        out.write_all(&MAGIC)?;
+        out.write_all(&FORMAT_VERSION.to_le_bytes())?;
+        out.write_all(&(json.len() as u32).to_le_bytes())?;
+        out.write_all(&json)?;
+        out.write_all(&crc32fast::hash(&json).to_le_bytes())?;
+        Ok(Self { out, partial, path: path.to_path_buf(), records: 0 })
+    }
+
+    fn record(&mut self, channel: Channel, tick: u64, payload: &[u8]) -> std::io::Result<()> {
+        let mut frame = Vec::with_capacity(13 + payload.len());
+        frame.push(channel as u8);
+        frame.extend_from_slice(&tick.to_le_bytes());
+        frame.extend_from_slice(&(payload.len() as u32).to_le_bytes());
+        frame.extend_from_slice(payload);
+        let crc = crc32fast::hash(&frame);
+        self.out.write_all(&frame)?;
+        self.out.write_all(&crc.to_le_bytes())?;
+        self.records += 1;
+        Ok(())
+    }
+
+    /// Append one tick's four records.
+    pub fn write_tick(&mut self, r: &TickRecord) -> std::io::Result<()> {
+        let k = r.sample.tick;
+        self.record(Channel::Sensors, k, bytemuck::bytes_of(&r.sample))?;
+        self.record(Channel::Estimate, k, bytemuck::bytes_of(&r.estimate))?;
+        self.record(Channel::Command, k, bytemuck::bytes_of(&r.command))?;
+        let mut flags = 0;
+        if r.timing.missed {
+            flags |= Applied::COMMAND_MISSED;
+        }
+        if r.timing.estimate_missing {
+            flags |= Applied::ESTIMATE_MISSING;
+        }
+        let applied = Applied { torque_b_nm: r.applied_b_nm.into(), flags, reserved: 0 };
+        self.record(Channel::Applied, k, bytemuck::bytes_of(&applied))
+    }
+
+    /// Records written so far.
+    pub fn records(&self) -> u64 {
+        self.records
+    }
+
+    /// Flush, sync and move the log into place; returns its path.
+    pub fn finish(mut self) -> std::io::Result<PathBuf> {
+        self.out.flush()?;
+        self.out.get_ref().sync_all()?;
+        std::fs::rename(&self.partial, &self.path)?;
+        Ok(self.path.clone())
+    }
+}

@@ -1,6 +1,8 @@
 //! The finepoint command line: argument parsing and dispatch, nothing else.
 
 use clap::{Args, Parser, Subcommand};
+use finepoint_plant::orbit::OrbitDispersion;
+use finepoint_plant::spacecraft::InertiaDispersion;
 use finepoint_runtime::commands::{disturbances, replay, run, sensing};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::process::{run_child, Role};
@@ -165,6 +167,18 @@ struct DisturbancesArgs {
     /// Torque sample rate [Hz]
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     sample_rate_hz: f64,
+    /// Lowest semi-major-axis altitude of the dispersion [km]
+    #[arg(long, default_value_t = 400.0, allow_negative_numbers = true)]
+    alt_min_km: f64,
+    /// Highest semi-major-axis altitude of the dispersion [km]
+    #[arg(long, default_value_t = 600.0, allow_negative_numbers = true)]
+    alt_max_km: f64,
+    /// Largest eccentricity of the dispersion
+    #[arg(long, default_value_t = 0.03, allow_negative_numbers = true)]
+    ecc_max: f64,
+    /// Distance of the centre of mass from the geometric centre [m]
+    #[arg(long, default_value_t = 0.02, allow_negative_numbers = true)]
+    cg_offset_m: f64,
     /// Output directory (spectrum.csv, spectrum.svg, trials.csv, summary.json)
     #[arg(long, default_value = "out/disturbances")]
     out: PathBuf,
@@ -246,6 +260,13 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 seed: a.seed,
                 periods: a.periods,
                 sample_rate_hz: a.sample_rate_hz,
+                orbit: OrbitDispersion {
+                    altitude_min_km: a.alt_min_km,
+                    altitude_max_km: a.alt_max_km,
+                    eccentricity_max: a.ecc_max,
+                    ..Default::default()
+                },
+                inertia: InertiaDispersion { cg_offset_m: a.cg_offset_m, ..Default::default() },
                 ..Default::default()
             },
             out: a.out,

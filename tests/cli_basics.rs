@@ -33,6 +33,10 @@ fn bad_options_exit_nonzero_and_name_the_option() {
         (vec!["sensing", "--rate-sweep"], "--out"),
         (vec!["disturbances", "--trials", "0"], "--trials"),
         (vec!["disturbances", "--periods", "-1"], "--periods"),
+        (vec!["disturbances", "--ecc-max", "0.5"], "--ecc-max"),
+        (vec!["disturbances", "--alt-min-km", "700", "--alt-max-km", "600"], "--alt-max-km"),
+        (vec!["disturbances", "--cg-offset-m", "-0.01"], "--cg-offset-m"),
+        (vec!["run", "configs/paper-demo.toml", "--mode", "paced", "--speedup", "0"], "--speedup"),
     ] {
         let out = finepoint(&args);
         let err = String::from_utf8_lossy(&out.stderr);

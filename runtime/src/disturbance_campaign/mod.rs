@@ -56,8 +56,14 @@ impl CampaignOptions {
         in_range("--trials", self.trials as f64, 1.0, 1e6)?;
         in_range("--periods", self.periods, 1.0, 1000.0)?;
         in_range("--sample-rate-hz", self.sample_rate_hz, 1e-3, 100.0)?;
-        self.orbit.validate().map_err(|e| e.under("orbit"))?;
-        self.inertia.validate().map_err(|e| e.under("inertia"))?;
+        let cli = |e: ConfigError, opt: &str| ConfigError { key: opt.to_string(), ..e };
+        self.orbit.validate().map_err(|e| match e.key.as_str() {
+            "altitude_min_km" => cli(e, "--alt-min-km"),
+            "altitude_max_km" => cli(e, "--alt-max-km"),
+            "eccentricity_max" => cli(e, "--ecc-max"),
+            _ => e.under("orbit"),
+        })?;
+        self.inertia.validate().map_err(|e| if e.key == "cg_offset_m" { cli(e, "--cg-offset-m") } else { e.under("inertia") })?;
         Ok(())
     }
 }

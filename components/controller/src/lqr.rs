@@ -4,7 +4,7 @@
 use crate::config::ControllerConfig;
 use crate::dare::{solve_dare, DareError};
 use crate::model::PointingModel;
-use nalgebra::{DMatrix, Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 
 /// What a control law sees each tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,14 +67,7 @@ impl Lqr {
         r: &Matrix3<f64>,
         limit_nm: f64,
     ) -> Result<Self, DareError> {
-        let d = |m: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, m);
-        let p = solve_dare(
-            &d(model.a.as_slice(), 6, 6),
-            &d(model.b.as_slice(), 6, 3),
-            &d(q.as_slice(), 6, 6),
-            &d(r.as_slice(), 3, 3),
-        )?;
-        let p = SMatrix::<f64, 6, 6>::from_column_slice(p.as_slice());
+        let p = solve_dare(&model.a, &model.b, q, r)?;
         let bt_p = model.b.transpose() * p;
         let k = (r + bt_p * model.b).try_inverse().ok_or(DareError::Singular)? * bt_p * model.a;
         Ok(Self { k, p, limit_nm, dt_s: model.dt_s })

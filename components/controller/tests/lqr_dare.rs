@@ -3,19 +3,14 @@
 //! the exact ZOH of a double integrator.
 
 use finepoint_controller::{solve_dare, ControllerConfig, Lqr, PointingModel};
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 
 #[test]
 fn scalar_dare_matches_quadratic_root() {
     // x⁺ = a x + b u: b²P² + (r − a²r − qb²)P − qr = 0.
     let (a, b, q, r) = (1.2, 0.5, 2.0, 0.3);
-    let p = solve_dare(
-        &DMatrix::from_element(1, 1, a),
-        &DMatrix::from_element(1, 1, b),
-        &DMatrix::from_element(1, 1, q),
-        &DMatrix::from_element(1, 1, r),
-    )
-    .unwrap();
+    let m = |v: f64| SMatrix::<f64, 1, 1>::new(v);
+    let p = solve_dare(&m(a), &m(b), &m(q), &m(r)).unwrap();
     let (qa, qb, qc) = (b * b, r - a * a * r - q * b * b, -q * r);
     let root = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
     assert!((p[(0, 0)] - root).abs() < 1e-12 * root);

@@ -72,6 +72,9 @@ struct NodeArgs {
     /// Spin this long before blocking when waiting for input [µs]
     #[arg(long, default_value_t = 0)]
     spin_us: u64,
+    /// Pin this process to a CPU
+    #[arg(long)]
+    cpu: Option<usize>,
 }
 
 #[derive(Debug, Args)]
@@ -90,6 +93,9 @@ struct RunArgs {
     /// iceoryx2: poll this long before sleeping when waiting for a message [µs] (for dedicated cores)
     #[arg(long, default_value_t = 0)]
     spin_us: u64,
+    /// iceoryx2: pin scheduler, estimator and controller to CPUs, e.g. `--pin 0,1,1`
+    #[arg(long, value_delimiter = ',')]
+    pin: Option<Vec<usize>>,
     /// Output directory (default out/<scenario name>)
     #[arg(long)]
     out: Option<PathBuf>,
@@ -187,9 +193,20 @@ struct DisturbancesArgs {
     json: bool,
 }
 
-fn ipc_options(spin_us: u64, stop: Option<Arc<AtomicBool>>) -> anyhow::Result<IpcOptions> {
+fn ipc_options(spin_us: u64, stop: Option<Arc<AtomicBool>>, pin: Option<Vec<usize>>) -> anyhow::Result<IpcOptions> {
     let wait = if spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(spin_us)) };
-    Ok(IpcOptions { exe: std::env::current_exe()?, wait, stop, prefix: None })
+    let pin = match pin {
+        None => None,
+        Some(v) if v.len() != 3 => anyhow::bail!("`--pin` takes three CPUs (scheduler,estimator,controller), got {}", v.len()),
+        Some(v) => {
+            let ncpu = finepoint_runtime::process::online_cpus();
+            if let Some(bad) = v.iter().find(|c| **c >= ncpu) {
+                anyhow::bail!("`--pin` names CPU {bad}, but this machine has CPUs 0..{}", ncpu - 1);
+            }
+            Some([v[0], v[1], v[2]])
+        }
+    };
+    Ok(IpcOptions { exe: std::env::current_exe()?, wait, stop, prefix: None, pin })
 }
 
 fn stop_flag() -> anyhow::Result<Arc<AtomicBool>> {
@@ -205,7 +222,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Replay(a) => {
             let transport = match a.transport {
                 TransportArg::Inproc => run::Transport::Inproc,
-                TransportArg::Ipc => run::Transport::Ipc(ipc_options(0, Some(stop_flag()?))?),
+                TransportArg::Ipc => run::Transport::Ipc(ipc_options(0, Some(stop_flag()?), None)?),
             };
             if !replay::run_replay(&a.log, &transport, a.full)? {
                 return Ok(ExitCode::FAILURE);
@@ -216,17 +233,9 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             if !(a.speedup.is_finite() && a.speedup > 0.0) {
                 anyhow::bail!("`--speedup` = {} is not allowed: a finite number > 0", a.speedup);
             }
-            let wait =
-                if a.spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(a.spin_us)) };
-            let stop = Arc::new(AtomicBool::new(false));
-            for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-                signal_hook::flag::register(sig, Arc::clone(&stop))?;
-            }
             let transport = match a.transport {
                 TransportArg::Inproc => run::Transport::Inproc,
-                TransportArg::Ipc => {
-                    run::Transport::Ipc(IpcOptions { exe: std::env::current_exe()?, wait, stop: Some(stop), prefix: None })
-                }
+                TransportArg::Ipc => run::Transport::Ipc(ipc_options(a.spin_us, Some(stop_flag()?), a.pin)?),
             };
             let mode = match a.mode {
                 ModeArg::Lockstep => Mode::Lockstep,
@@ -241,7 +250,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
             };
             let wait =
                 if a.spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(a.spin_us)) };
-            run_child(role, &a.prefix, wait)?;
+            run_child(role, &a.prefix, wait, a.cpu)?;
         }
         Command::Sensing(a) => sensing::run(&sensing::SensingRequest {
             aperture_mm: a.aperture_mm,

@@ -37,6 +37,8 @@ fn bad_options_exit_nonzero_and_name_the_option() {
         (vec!["disturbances", "--alt-min-km", "700", "--alt-max-km", "600"], "--alt-max-km"),
         (vec!["disturbances", "--cg-offset-m", "-0.01"], "--cg-offset-m"),
         (vec!["run", "configs/paper-demo.toml", "--mode", "paced", "--speedup", "0"], "--speedup"),
+        (vec!["run", "configs/paper-demo.toml", "--pin", "0,1"], "--pin"),
+        (vec!["run", "configs/paper-demo.toml", "--pin", "0,0,999"], "--pin"),
     ] {
         let out = finepoint(&args);
         let err = String::from_utf8_lossy(&out.stderr);

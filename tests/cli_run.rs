@@ -74,6 +74,20 @@ fn default_run_is_ipc_and_reports_latency() {
     for k in ["budget_ns", "misses", "worst_overrun_ns"] {
         assert!(s["deadline"][k].is_u64());
     }
+    assert!(s["placement"].as_str().unwrap().starts_with("unpinned"));
+    let pinned = finepoint(&[
+        "run",
+        "configs/lqr-baseline.toml",
+        "--pin",
+        "0,0,0",
+        "--out",
+        dir.path().join("pinned").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(pinned.status.success(), "{}", String::from_utf8_lossy(&pinned.stderr));
+    let p: serde_json::Value = serde_json::from_slice(&pinned.stdout).unwrap();
+    assert_eq!(p["placement"], "pinned: scheduler on CPU 0, estimator on CPU 0, controller on CPU 0");
+    assert_eq!(p["digest"], s["digest"], "placement must not change behaviour");
     let hgrm = std::fs::read_to_string(dir.path().join("latency.hgrm")).unwrap();
     assert!(hgrm.lines().any(|l| l.starts_with("Tag=end_to_end,")), "{hgrm}");
     assert!(std::fs::read_to_string(dir.path().join("latency.svg")).unwrap().starts_with("<svg"));

@@ -23,6 +23,7 @@ fn ipc(wait: WaitStrategy) -> (Transport, String) {
             wait,
             stop: None,
             prefix: Some(prefix.clone()),
+            pin: None,
         }),
         prefix,
     )

@@ -23,6 +23,7 @@ fn slow_controller_misses_the_expected_deadlines() {
         wait: WaitStrategy::Block,
         stop: None,
         prefix: None,
+        pin: None,
     });
     let o = execute(&scn, &t, Mode::Paced { speedup: 10.0 }).unwrap();
     let d = &o.summary.deadline;

@@ -32,7 +32,7 @@ impl Transport {
 
 impl PartialEq for IpcOptions {
     fn eq(&self, other: &Self) -> bool {
-        self.exe == other.exe && self.wait == other.wait
+        self.exe == other.exe && self.wait == other.wait && self.pin == other.pin
     }
 }
 
@@ -111,6 +111,10 @@ pub fn execute_with(
         RunSummary::new(&scn.name, scn.seed, transport.name(), controller, &records, &metrics, digest_records(&records));
     summary.mode = if paced { "paced" } else { "lockstep" }.to_string();
     summary.processes = processes;
+    summary.placement = match transport {
+        Transport::Inproc => "in-process threads, unpinned".to_string(),
+        Transport::Ipc(o) => crate::process::placement(o.pin),
+    };
     summary.latency = latency.summary();
     summary.deadline = latency.deadline.clone();
     Ok(RunOutcome { scenario: scn.clone(), records, metrics, latency, summary })
@@ -138,6 +142,7 @@ fn print_summary(s: &RunSummary) {
         "  processes                 scheduler {}  estimator {}  controller {}",
         s.processes.scheduler, s.processes.estimator, s.processes.controller
     );
+    println!("  placement                 {}", s.placement);
     println!("  latency [µs]              {:>10} {:>10} {:>10} {:>10} {:>8}", "p50", "p99", "p99.9", "max", "count");
     for (name, p) in &s.latency {
         let us = |ns: u64| ns as f64 / 1e3;

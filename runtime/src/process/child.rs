@@ -44,7 +44,10 @@ pub enum ChildError {
 const IDLE_LIMIT: Duration = Duration::from_secs(60);
 
 /// Serve as `role` under `prefix`.
-pub fn run_child(role: Role, prefix: &str, wait: WaitStrategy) -> Result<u64, ChildError> {
+pub fn run_child(role: Role, prefix: &str, wait: WaitStrategy, cpu: Option<usize>) -> Result<u64, ChildError> {
+    if let Some(c) = cpu {
+        super::pin_current_thread(c).map_err(ChildError::Build)?;
+    }
     let mut text = String::new();
     std::io::stdin().read_to_string(&mut text).map_err(ChildError::Stdin)?;
     let scn = parse_scenario(&text, Path::new("<scenario from the scheduler>"))?;

@@ -75,6 +75,8 @@ pub struct RunSummary {
     pub mode: String,
     /// Process ids by node (all equal for inproc).
     pub processes: Processes,
+    /// Where the processes ran (pinning), stated with every latency figure.
+    pub placement: String,
     /// Latency histograms by name.
     pub latency: std::collections::BTreeMap<String, super::Percentiles>,
     /// Deadline accounting.
@@ -171,6 +173,7 @@ impl RunSummary {
             digest,
             mode: String::new(),
             processes: Processes::default(),
+            placement: String::new(),
             latency: Default::default(),
             deadline: super::DeadlineSummary { budget_ns: 0, misses: 0, worst_overrun_ns: 0 },
         }

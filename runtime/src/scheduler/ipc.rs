@@ -22,6 +22,8 @@ pub struct IpcOptions {
     pub stop: Option<Arc<AtomicBool>>,
     /// The iceoryx2 prefix (default: a fresh unique one per run).
     pub prefix: Option<String>,
+    /// CPUs for scheduler, estimator and controller (default: unpinned).
+    pub pin: Option<[usize; 3]>,
 }
 
 /// Process ids of a run.
@@ -56,19 +58,27 @@ pub fn with_ipc_nodes<R>(
     let guard = PrefixGuard::new(opts.prefix.clone().unwrap_or_else(unique_prefix));
     let prefix = guard.prefix().to_string();
     let toml = toml::to_string(scn).map_err(|e| RunError::Build(format!("cannot serialise the scenario: {e}")))?;
-    let extra: Vec<String> = match opts.wait {
+    let mut extra: Vec<String> = match opts.wait {
         WaitStrategy::Block => vec![],
         WaitStrategy::SpinThenBlock(d) => vec!["--spin-us".into(), d.as_micros().to_string()],
     };
+    if let Some([s, _, _]) = opts.pin {
+        crate::process::pin_current_thread(s).map_err(RunError::Build)?;
+    }
     let result = {
         let node = IpcNode::new(&prefix, "scheduler")?;
         let mut sensors = node.publisher::<SensorSample>("sensors")?;
         let mut estimates = node.subscriber::<Estimate>("estimate", opts.wait)?;
         let mut commands = node.subscriber::<Command>("command", opts.wait)?;
         let mut children = ChildSet::default();
-        for name in ["estimator", "controller"] {
-            children.nodes.push(ChildNode::spawn(&opts.exe, name, &prefix, &extra, &toml)?);
+        for (i, name) in ["estimator", "controller"].into_iter().enumerate() {
+            let mut args = extra.clone();
+            if let Some(pin) = opts.pin {
+                args.extend(["--cpu".to_string(), pin[i + 1].to_string()]);
+            }
+            children.nodes.push(ChildNode::spawn(&opts.exe, name, &prefix, &args, &toml)?);
         }
+        extra.clear();
         let pids = Pids {
             scheduler: std::process::id(),
             estimator: children.pid("estimator").unwrap_or(0),

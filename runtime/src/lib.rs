@@ -9,6 +9,8 @@
 //! println!("peak at {:.3e} Hz", result.summary.peak_frequency_hz);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod commands;
 pub mod disturbance_campaign;
 pub mod nodes;

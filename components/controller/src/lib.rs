@@ -19,6 +19,8 @@
 //! assert!(u.x < 0.0 && u.y == 0.0 && u.z == 0.0);
 //! ```
 
+#![warn(missing_docs)]
+
 mod config;
 mod dare;
 mod lqr;

@@ -30,6 +30,8 @@
 //! assert!(p[(1, 1)].sqrt() < 0.6 * 4.85e-6);
 //! ```
 
+#![warn(missing_docs)]
+
 mod config;
 mod filter;
 mod model;

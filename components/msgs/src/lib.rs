@@ -23,6 +23,8 @@
 //! assert_eq!(ba, bb); // ... behaviour does not.
 //! ```
 
+#![warn(missing_docs)]
+
 use bytemuck::{Pod, Zeroable};
 use iceoryx2::prelude::ZeroCopySend;
 

@@ -23,6 +23,8 @@
 //! assert!(torque.total().norm() < 1e-5);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod actuator;
 pub mod attitude;
 pub mod constants;

@@ -15,6 +15,8 @@
 //! assert!((e.sigma_arcsec() - 0.0204).abs() < 0.0204 * 0.01);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod budget;
 pub mod grasp;
 pub mod gyro;

@@ -91,6 +91,7 @@ fn j2_nodal_regression_matches_closed_form_within_one_percent() {
         let expect = -1.5 * mean_motion * J2_EARTH * (R_EARTH_M / (a * (1.0 - e * e))).powi(2) * el.inclination_rad.cos();
         assert!((j2_nodal_rate_rad_s(&el) - expect).abs() < 1e-18);
         let rel = (slope - expect).abs() / expect.abs();
+        println!("i = {i_deg}°: measured {slope:e} rad/s vs closed form {expect:e} (relative {rel:.5})");
         assert!(rel < 0.01, "i = {i_deg}°: measured {slope:e} rad/s vs closed form {expect:e} ({rel:.4})");
     }
 }

@@ -21,7 +21,8 @@ pub enum ControllerKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum SolverPreset {
-    /// clarabel's default tolerances (1e-8) with iterative refinement.
+    /// clarabel's default tolerances (1e-8) with iterative refinement
+    /// (equilibration off in every preset: the QP is pre-scaled).
     #[default]
     Accurate,
     /// Tolerances 1e-6, no iterative refinement: about 2× faster at N = 50.

@@ -68,6 +68,10 @@ fn settings(cfg: &ControllerConfig) -> DefaultSettings<f64> {
     s.verbose = false;
     s.presolve_enable = false;
     s.max_iter = cfg.max_iterations;
+    // The QP is already scaled by its Bryson references (θ_ref, ω_ref,
+    // u_ref), so clarabel's own Ruiz equilibration only costs iterations:
+    // measured at N = 50, 7 instead of 9 and 1.3× faster, same command to 1e-15.
+    s.equilibrate_enable = false;
     match cfg.solver {
         SolverPreset::Accurate => {}
         SolverPreset::Fast => {

@@ -12,7 +12,6 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
-use std::time::Duration;
 
 /// finepoint — a real-time software-in-the-loop runtime for nanosatellite fine pointing.
 #[derive(Debug, Parser)]
@@ -194,7 +193,7 @@ struct DisturbancesArgs {
 }
 
 fn ipc_options(spin_us: u64, stop: Option<Arc<AtomicBool>>, pin: Option<Vec<usize>>) -> anyhow::Result<IpcOptions> {
-    let wait = if spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(spin_us)) };
+    let wait = WaitStrategy::from_spin_us(spin_us);
     let pin = match pin {
         None => None,
         Some(v) if v.len() != 3 => anyhow::bail!("`--pin` takes three CPUs (scheduler,estimator,controller), got {}", v.len()),
@@ -248,8 +247,7 @@ fn dispatch(cli: Cli) -> anyhow::Result<ExitCode> {
                 RoleArg::Estimator => Role::Estimator,
                 RoleArg::Controller => Role::Controller,
             };
-            let wait =
-                if a.spin_us == 0 { WaitStrategy::Block } else { WaitStrategy::SpinThenBlock(Duration::from_micros(a.spin_us)) };
+            let wait = WaitStrategy::from_spin_us(a.spin_us);
             run_child(role, &a.prefix, wait, a.cpu)?;
         }
         Command::Sensing(a) => sensing::run(&sensing::SensingRequest {

@@ -12,7 +12,7 @@ use finepoint_controller::ControllerKind;
 use std::path::PathBuf;
 
 /// How the nodes are connected.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub enum Transport {
     /// Threads and crossbeam channels in one process.
     Inproc,
@@ -27,12 +27,6 @@ impl Transport {
             Transport::Inproc => "inproc",
             Transport::Ipc(_) => "iceoryx2",
         }
-    }
-}
-
-impl PartialEq for IpcOptions {
-    fn eq(&self, other: &Self) -> bool {
-        self.exe == other.exe && self.wait == other.wait && self.pin == other.pin
     }
 }
 

@@ -4,7 +4,7 @@
 use super::CommandError;
 use crate::output::OutputDir;
 use crate::sensing_report::{grasp_sweep, rate_sweep};
-use finepoint_plant::validate::{finite, in_range, positive};
+use finepoint_plant::validate::{in_range, positive};
 use finepoint_sensors::budget::SensingBudget;
 use std::path::PathBuf;
 
@@ -34,7 +34,6 @@ pub struct SensingRequest {
 /// Validate with the CLI's option names.
 pub fn validate(r: &SensingRequest) -> Result<(), CommandError> {
     positive("--aperture-mm", r.aperture_mm)?;
-    finite("--mag", r.mag)?;
     in_range("--mag", r.mag, -30.0, 30.0)?;
     positive("--rate-hz", r.rate_hz)?;
     in_range("--fov-deg", r.fov_deg, 1e-6, 90.0)?;

@@ -58,7 +58,7 @@ pub fn with_ipc_nodes<R>(
     let guard = PrefixGuard::new(opts.prefix.clone().unwrap_or_else(unique_prefix));
     let prefix = guard.prefix().to_string();
     let toml = toml::to_string(scn).map_err(|e| RunError::Build(format!("cannot serialise the scenario: {e}")))?;
-    let mut extra: Vec<String> = match opts.wait {
+    let extra: Vec<String> = match opts.wait {
         WaitStrategy::Block => vec![],
         WaitStrategy::SpinThenBlock(d) => vec!["--spin-us".into(), d.as_micros().to_string()],
     };
@@ -78,7 +78,6 @@ pub fn with_ipc_nodes<R>(
             }
             children.nodes.push(ChildNode::spawn(&opts.exe, name, &prefix, &args, &toml)?);
         }
-        extra.clear();
         let pids = Pids {
             scheduler: std::process::id(),
             estimator: children.pid("estimator").unwrap_or(0),

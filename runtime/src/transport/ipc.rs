@@ -29,6 +29,17 @@ pub enum WaitStrategy {
     SpinThenBlock(Duration),
 }
 
+impl WaitStrategy {
+    /// `Block` for 0, else spin that many µs before blocking (the CLI's `--spin-us`).
+    pub fn from_spin_us(spin_us: u64) -> Self {
+        if spin_us == 0 {
+            WaitStrategy::Block
+        } else {
+            WaitStrategy::SpinThenBlock(Duration::from_micros(spin_us))
+        }
+    }
+}
+
 /// One process's iceoryx2 node under a run's prefix.
 pub struct IpcNode {
     node: Node<ipc::Service>,

@@ -139,19 +139,19 @@ impl Mpc {
             self.solver.solve();
         }
         let sol = &self.solver.solution;
+        let finite = sol.x.iter().take(3).all(|v| v.is_finite());
         let status = match sol.status {
-            SolverStatus::Solved if updated => MpcStatus::Solved,
-            SolverStatus::AlmostSolved if updated => MpcStatus::AlmostSolved,
+            SolverStatus::Solved if updated && finite => MpcStatus::Solved,
+            SolverStatus::AlmostSolved if updated && finite => MpcStatus::AlmostSolved,
             _ => MpcStatus::Fallback,
         };
-        let torque = if status == MpcStatus::Fallback || sol.x.iter().take(3).any(|v| !v.is_finite()) {
+        let torque = if status == MpcStatus::Fallback {
             self.fallbacks += 1;
             self.lqr.control(inp)
         } else {
             let v0 = Vector3::new(sol.x[0], sol.x[1], sol.x[2]) * self.layout.s_u;
             (v0 - inp.disturbance_at(0, dt)).map(|u| u.clamp(-self.limit_nm, self.limit_nm))
         };
-        let status = if torque.iter().all(|v| v.is_finite()) { status } else { MpcStatus::Fallback };
         MpcOutput { torque_b_nm: torque, iterations: sol.iterations, status }
     }
 }

@@ -359,11 +359,11 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             let ok = match (a.merge, a.campaign) {
                 (Some(CampaignCommand::Merge { dirs, out }), _) => campaign::run_merge(&dirs, &out)?,
                 (None, Some(file)) => {
+                    let sig = signals.insert(watch_signals()?);
                     let transport = match a.transport {
                         CampaignTransportArg::Direct => campaign::TrialTransport::Direct,
                         CampaignTransportArg::Inproc => campaign::TrialTransport::Nodes(run::Transport::Inproc),
                         CampaignTransportArg::Ipc => {
-                            let sig = signals.insert(watch_signals()?);
                             campaign::TrialTransport::Nodes(run::Transport::Ipc(ipc_options(0, sig, None)?))
                         }
                     };
@@ -376,6 +376,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                         transport,
                         out: a.out,
                         record: a.record,
+                        stop: Some(Arc::clone(&sig.stop)),
                     })?
                 }
                 (None, None) => {
@@ -413,6 +414,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             out: a.out,
         })?,
         Command::Disturbances(a) => disturbances::run(&disturbances::DisturbancesRequest {
+            stop: Some(Arc::clone(&signals.insert(watch_signals()?).stop)),
             options: CampaignOptions {
                 trials: a.trials,
                 seed: a.seed,

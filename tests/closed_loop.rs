@@ -5,12 +5,12 @@
 //! 1″ and solves ≥ 99 % of its QPs; the estimated disturbance tracks the
 //! true one; the same scenario and seed give the same digest twice.
 
-use finepoint_runtime::commands::run::{execute, RunOutcome, Transport};
+use finepoint_runtime::commands::run::{execute, Collected, Transport};
 use finepoint_runtime::scenario::load_scenario;
 use finepoint_runtime::scheduler::Mode;
 use std::path::Path;
 
-fn run(name: &str) -> RunOutcome {
+fn run(name: &str) -> Collected {
     let scn = load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs").join(format!("{name}.toml"))).unwrap();
     execute(&scn, &Transport::Inproc, Mode::Lockstep).unwrap()
 }
@@ -45,7 +45,7 @@ fn estimated_disturbance_tracks_the_true_torque() {
 
 #[test]
 fn fine_guidance_85mm_settles_near_the_sensing_limit() {
-    let s = run("fine-guidance-85mm").summary;
+    let s = run("fine-guidance-85mm").run.summary;
     assert!(s.rms_los_settled_arcsec < 0.05, "settled RMS LOS {}″", s.rms_los_settled_arcsec);
 }
 
@@ -66,7 +66,7 @@ fn slew_respects_the_limit_settles_and_solves() {
 
 #[test]
 fn lqr_baseline_runs_without_a_solver() {
-    let s = run("lqr-baseline").summary;
+    let s = run("lqr-baseline").run.summary;
     assert_eq!(s.controller, "lqr");
     assert_eq!(s.mpc.solved + s.mpc.almost_solved + s.mpc.fallbacks, 0);
     assert!(s.rms_los_arcsec < 0.39);

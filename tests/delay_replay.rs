@@ -10,7 +10,7 @@
 use finepoint_runtime::commands::run::{execute, execute_with, Transport};
 use finepoint_runtime::record::{read_log, replay, LogHeader, LogWriter};
 use finepoint_runtime::scenario::{load_scenario, ApplyCommand, Scenario};
-use finepoint_runtime::scheduler::Mode;
+use finepoint_runtime::scheduler::{Mode, TickRecord};
 use std::path::Path;
 
 fn scenario(name: &str) -> Scenario {
@@ -18,7 +18,7 @@ fn scenario(name: &str) -> Scenario {
 }
 
 /// Run `scn` in `mode` recording into a temporary log, then replay it with `--full`.
-fn record_and_replay(scn: &Scenario, mode: Mode) -> finepoint_runtime::commands::run::RunOutcome {
+fn record_and_replay(scn: &Scenario, mode: Mode) -> Vec<TickRecord> {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("run.fplog");
     let header = LogHeader {
@@ -30,7 +30,9 @@ fn record_and_replay(scn: &Scenario, mode: Mode) -> finepoint_runtime::commands:
         mode: format!("{mode:?}"),
     };
     let mut w = LogWriter::create(&path, &header).unwrap();
-    let o = execute_with(scn, &Transport::Inproc, mode, &mut |t| {
+    let mut records = Vec::new();
+    execute_with(scn, &Transport::Inproc, mode, &mut |t, _| {
+        records.push(*t);
         w.write_tick(t).map_err(|e| finepoint_runtime::scheduler::RunError::Record(e.to_string()))
     })
     .unwrap();
@@ -38,8 +40,8 @@ fn record_and_replay(scn: &Scenario, mode: Mode) -> finepoint_runtime::commands:
     let log = read_log(&path).unwrap();
     let report = replay(&log, &Transport::Inproc, true).unwrap();
     assert_eq!(report.difference, None, "{}: replay differs", scn.name);
-    assert_eq!(report.ticks, o.records.len() as u64);
-    o
+    assert_eq!(report.ticks, records.len() as u64);
+    records
 }
 
 #[test]
@@ -47,7 +49,7 @@ fn a_delayed_run_replays_bit_for_bit() {
     let mut scn = scenario("delay-10hz");
     scn.clock.duration_s = 20.0;
     let o = record_and_replay(&scn, Mode::Lockstep);
-    assert!(o.records.iter().all(|r| r.interval.switch_steps == 10), "50 ms at a 5 ms plant step");
+    assert!(o.iter().all(|r| r.interval.switch_steps == 10), "50 ms at a 5 ms plant step");
 }
 
 #[test]
@@ -60,7 +62,7 @@ fn commands_take_effect_at_their_measured_arrival_and_replay() {
     let o = record_and_replay(&scn, Mode::Paced { speedup });
     let steps = scn.clock.steps_per_tick() as u32;
     let mut arrived = 0;
-    for r in &o.records {
+    for r in &o {
         if r.timing.missed {
             assert_eq!(r.interval.switch_steps, 0, "a missed command holds the last one from t_k");
             continue;

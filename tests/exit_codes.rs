@@ -36,7 +36,7 @@ fn configuration_errors_exit_2_naming_what_to_change() {
         (vec!["run", "no/such/scenario.toml"], "no/such/scenario.toml"),
         (vec!["run", &malformed], "line 2"),
         (vec!["run", &range], "clock.period_s"),
-        (vec!["run", &huge, "--transport", "inproc"], "at most 1000000 ticks"),
+        (vec!["run", &huge, "--transport", "inproc"], "at most 100000000 ticks"),
         (vec!["run", &timeout], "timing.peer_timeout_s"),
         (vec!["run", &arrival, "--transport", "inproc"], "--mode paced"),
         (vec!["replay", &foreign], "not a finepoint log"),

@@ -14,7 +14,7 @@
 use finepoint_controller::{Lqr, PointingModel};
 use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::spacecraft::SpacecraftConfig;
-use finepoint_runtime::commands::run::{execute, RunOutcome, Transport};
+use finepoint_runtime::commands::run::{execute, Collected, Transport};
 use finepoint_runtime::nodes::{ControllerNode, EstimatorNode};
 use finepoint_runtime::scenario::{load_scenario, parse_scenario, Scenario};
 use finepoint_runtime::scheduler::Mode;
@@ -25,7 +25,7 @@ fn scenario(name: &str) -> Scenario {
     load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs").join(format!("{name}.toml"))).unwrap()
 }
 
-fn run(scn: &Scenario) -> RunOutcome {
+fn run(scn: &Scenario) -> Collected {
     execute(scn, &Transport::Inproc, Mode::Lockstep).unwrap_or_else(|e| panic!("{}: {e}", scn.name))
 }
 

@@ -3,7 +3,7 @@
 //! at once do not collide; a crashed controller fails the run with a clear
 //! message instead of hanging; nothing of a run's prefix is left in /dev/shm.
 
-use finepoint_runtime::commands::run::{execute, RunOutcome, Transport};
+use finepoint_runtime::commands::run::{execute, Collected, Transport};
 use finepoint_runtime::process::{prefix_files, unique_prefix};
 use finepoint_runtime::scenario::{load_scenario, Scenario};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
@@ -29,7 +29,7 @@ fn ipc(wait: WaitStrategy) -> (Transport, String) {
     )
 }
 
-fn run(scn: &Scenario, t: &Transport) -> RunOutcome {
+fn run(scn: &Scenario, t: &Transport) -> Collected {
     execute(scn, t, Mode::Lockstep).unwrap_or_else(|e| panic!("{}: {e}", scn.name))
 }
 

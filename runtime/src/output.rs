@@ -44,6 +44,34 @@ pub enum OutputError {
     },
 }
 
+/// A CSV file written row by row into a temporary file beside its final
+/// name, and renamed into place by [`CsvStream::finish`] — a long run's
+/// rows are never all in memory, and an aborted run never leaves a
+/// half-written file under the final name.
+pub struct CsvStream {
+    path: PathBuf,
+    tmp: PathBuf,
+    writer: csv::Writer<std::io::BufWriter<fs::File>>,
+}
+
+impl CsvStream {
+    /// Append one row (the header comes from the row type's fields).
+    pub fn row<T: Serialize>(&mut self, row: &T) -> Result<(), OutputError> {
+        self.writer.serialize(row).map_err(|source| OutputError::Csv { path: self.path.clone(), source })
+    }
+
+    /// Flush, sync and rename into place; returns the final path.
+    pub fn finish(self) -> Result<PathBuf, OutputError> {
+        let Self { path, tmp, writer } = self;
+        let err = |source| OutputError::Write { path: path.clone(), source };
+        let buffered = writer.into_inner().map_err(|e| err(e.into_error()))?;
+        let file = buffered.into_inner().map_err(|e| err(e.into_error()))?;
+        file.sync_all().map_err(err)?;
+        fs::rename(&tmp, &path).map_err(err)?;
+        Ok(path)
+    }
+}
+
 /// A directory that receives a run's outputs.
 #[derive(Debug, Clone)]
 pub struct OutputDir {
@@ -80,6 +108,14 @@ impl OutputDir {
         let mut text = serde_json::to_string_pretty(value).expect("report types serialise to JSON");
         text.push('\n');
         self.write_bytes(name, text.as_bytes())
+    }
+
+    /// Start writing `name` as CSV, row by row ([`CsvStream`]).
+    pub fn stream_csv(&self, name: &str) -> Result<CsvStream, OutputError> {
+        let path = self.path(name);
+        let tmp = self.path(&format!(".{name}.tmp"));
+        let file = fs::File::create(&tmp).map_err(|source| OutputError::Write { path: path.clone(), source })?;
+        Ok(CsvStream { path, tmp, writer: csv::Writer::from_writer(std::io::BufWriter::new(file)) })
     }
 
     /// Write rows as CSV with a header taken from the row type's fields.

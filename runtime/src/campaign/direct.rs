@@ -71,10 +71,12 @@ impl<T> Subscriber<T> for Queue<T> {
 }
 
 /// Run `scn` in lockstep with its nodes called directly; `on_tick` sees
-/// every tick. A failure part-way is in the outcome beside the ticks before
-/// it; a node that cannot be built is an error.
+/// every tick; `stop` (SIGINT/SIGTERM) is looked at before each tick. A
+/// failure part-way is in the outcome beside the ticks before it; a node
+/// that cannot be built is an error.
 pub fn run_direct(
     scn: &Scenario,
+    stop: Option<&std::sync::atomic::AtomicBool>,
     on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
 ) -> Result<DriveOutcome, RunError> {
     let outbox = Rc::new(RefCell::new(Outbox::default()));
@@ -91,7 +93,7 @@ pub fn run_direct(
         estimates: &mut estimates,
         commands: &mut commands,
         liveness: &mut alive,
-        stop: None,
+        stop,
         peer_timeout: scn.timing.peer_timeout(),
     };
     let mut outcome = drive(scn, DriveOptions { mode: Mode::Lockstep, on_tick }, ports);

@@ -108,6 +108,10 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<CampaignSummary, CampaignEr
         let m: Manifest =
             serde_json::from_str(&read(&path)?).map_err(|e| MergeError::Manifest { path, message: e.to_string() })?;
         let shard = m.shard.ok_or_else(|| MergeError::NotAShard { dir: dir.clone() })?;
+        if let Some(done) = m.interrupted_after {
+            let message = format!("was interrupted after {done} trials (SIGINT/SIGTERM): rerun shard {}/{}", shard[0], shard[1]);
+            return Err(MergeError::Incomplete { dir: dir.clone(), message }.into());
+        }
         if let Some((d0, m0, s0)) = shards.first() {
             if m0.digest != m.digest {
                 return Err(MergeError::DifferentCampaigns {

@@ -46,6 +46,10 @@ pub struct Manifest {
     pub levels: Vec<LevelInfo>,
     /// What was run and how long it took.
     pub work: Work,
+    /// Set when SIGINT/SIGTERM stopped the run: how many trials had
+    /// finished (the outputs hold just those; a merge refuses the shard).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted_after: Option<u64>,
 }
 
 /// Write every output of `lines` (sorted by index) into `out`; returns the summary.

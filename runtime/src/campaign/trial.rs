@@ -2,9 +2,7 @@
 //! measured window and the whole run, and whether it failed and why.
 
 use super::draw::Dispersed;
-use crate::run_report::{digest_records, TickMetrics};
-use crate::scheduler::TickRecord;
-use finepoint_msgs::status;
+use crate::run_report::RunStats;
 use finepoint_plant::constants::ARCSEC_RAD;
 use serde::{Deserialize, Serialize};
 
@@ -56,35 +54,24 @@ pub struct TrialRecord {
     pub reason: Option<String>,
 }
 
-fn rms(v: impl Iterator<Item = f64>) -> f64 {
-    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x * x, n + 1));
-    if n == 0 {
-        f64::NAN
-    } else {
-        (s / n as f64).sqrt()
-    }
-}
-
 impl TrialMetrics {
-    /// Metrics of a finished run; ticks at t ≥ `warmup_s` are measured.
-    pub fn from_run(records: &[TickRecord], metrics: &[TickMetrics], warmup_s: f64) -> Self {
-        let from_ns = (warmup_s * 1e9).round() as u64;
-        let first = records.iter().position(|r| r.sample.t_ns >= from_ns).unwrap_or(records.len());
-        let measured = &metrics[first..];
-        let arcsec = |x: f64| x / ARCSEC_RAD;
+    /// Metrics of a finished run from its running statistics (the
+    /// measured window is the one the run was started with: t ≥ warm-up).
+    pub fn from_stats(stats: &RunStats) -> Self {
+        let arcsec = |rad: f64| rad / ARCSEC_RAD;
+        let m = &stats.measured;
         Self {
-            ticks: records.len() as u64,
-            measured_ticks: measured.len() as u64,
-            rms_los_arcsec: arcsec(rms(measured.iter().map(|m| m.los_err_rad))),
-            rms_los_whole_arcsec: arcsec(rms(metrics.iter().map(|m| m.los_err_rad))),
-            max_los_arcsec: arcsec(measured.iter().map(|m| m.los_err_rad).fold(f64::NAN, f64::max)),
-            rms_attitude_3axis_arcsec: arcsec(rms(measured.iter().map(|m| m.attitude_err_true_rad.norm()))),
-            rms_los_knowledge_arcsec: arcsec(rms(measured.iter().map(|m| m.knowledge_err_rad.y.hypot(m.knowledge_err_rad.z)))),
-            max_abs_torque_nm: records.iter().flat_map(|r| r.command.torque_b_nm).fold(0.0, |m: f64, v| m.max(v.abs())),
-            fallbacks: records.iter().filter(|r| r.command.status == status::FAILED).count() as u64,
-            telescope_rejected: records.iter().filter(|r| r.estimate.rejected & finepoint_msgs::rejected::TELESCOPE != 0).count()
-                as u64,
-            digest: digest_records(records),
+            ticks: stats.ticks,
+            measured_ticks: m.ticks,
+            rms_los_arcsec: arcsec(m.los_rad.value_or(f64::NAN)),
+            rms_los_whole_arcsec: arcsec(stats.whole.los_rad.value_or(f64::NAN)),
+            max_los_arcsec: arcsec(m.max_los_rad),
+            rms_attitude_3axis_arcsec: arcsec(m.attitude_3axis_rad.value_or(f64::NAN)),
+            rms_los_knowledge_arcsec: arcsec(m.los_knowledge_rad.value_or(f64::NAN)),
+            max_abs_torque_nm: stats.max_abs_torque_nm,
+            fallbacks: stats.counts.fallbacks,
+            telescope_rejected: stats.counts.telescope_rejected,
+            digest: stats.digest.hex(),
         }
     }
 

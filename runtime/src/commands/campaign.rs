@@ -3,15 +3,16 @@
 //! closed-loop run through [`super::run::execute`], and write the campaign
 //! outputs; merge shard outputs into the unsharded result.
 
-use super::run::{create_log, execute_direct_with, execute_with, write_run_outputs, Transport};
+use super::run::{execute_direct_partial, execute_partial, RunFiles, Transport};
 use super::CommandError;
 use crate::campaign::{draw_trial, merge, write_outputs, CampaignSummary, Manifest, Plan, TrialMetrics, TrialRecord, Work};
 use crate::output::OutputDir;
-use crate::scheduler::Mode;
+use crate::run_report::TickMetrics;
+use crate::scheduler::{Mode, RunError, TickRecord};
 use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
 /// How a trial's estimator and controller are connected.
@@ -42,6 +43,9 @@ pub struct CampaignRequest {
     pub out: Option<PathBuf>,
     /// With `trial`: record every message of the trial into this log.
     pub record: Option<PathBuf>,
+    /// Set by SIGINT/SIGTERM: no new trial starts, running ones stop, the
+    /// finished ones are written.
+    pub stop: Option<std::sync::Arc<AtomicBool>>,
 }
 
 /// Parse `--shard i/n`.
@@ -62,14 +66,28 @@ fn transport_name(t: &TrialTransport) -> &'static str {
     }
 }
 
-/// Run trial `index`: its record, the ticks it ran, and the run itself when `keep`.
+/// What one trial's run produced.
+struct TrialRun {
+    /// Its line of trials.jsonl.
+    rec: TrialRecord,
+    /// Ticks it ran.
+    ticks: u64,
+    /// Files written into the trial's own directory (`--trial K`).
+    written: Vec<PathBuf>,
+    /// Whether SIGINT/SIGTERM stopped it (it is then no result).
+    interrupted: bool,
+}
+
+/// Run trial `index`; with `files_in` also write its full run outputs
+/// there as it runs (and its log at `record`).
 fn run_trial(
     plan: &Plan,
     index: u64,
     transport: &TrialTransport,
-    keep: bool,
+    stop: Option<&AtomicBool>,
+    files_in: Option<&Path>,
     record: Option<&Path>,
-) -> (TrialRecord, u64, Option<super::run::RunOutcome>) {
+) -> TrialRun {
     let level = plan.level_of(index);
     let info = &plan.levels[level].info;
     let mut rec = TrialRecord {
@@ -82,57 +100,61 @@ fn run_trial(
         status: "failed".into(),
         reason: None,
     };
+    let failed = |mut rec: TrialRecord, reason: String| {
+        rec.reason = Some(reason);
+        TrialRun { rec, ticks: 0, written: vec![], interrupted: false }
+    };
     let level_scn = match &plan.levels[level].scenario {
         Ok(s) => s,
-        Err(reason) => {
-            rec.reason = Some(reason.clone());
-            return (rec, 0, None);
-        }
+        Err(reason) => return failed(rec, reason.clone()),
     };
     let (scn, dispersed) = draw_trial(plan, level_scn, index);
     rec.seed = scn.seed;
     rec.dispersed = Some(dispersed);
     if let Err(e) = scn.validate() {
-        rec.reason = Some(format!("invalid dispersion: {e}"));
-        return (rec, 0, None);
+        return failed(rec, format!("invalid dispersion: {e}"));
     }
-    let mut writer = match record.map(|p| create_log(p, &scn, transport_name(transport), Mode::Lockstep)).transpose() {
-        Ok(w) => w,
-        Err(e) => {
-            rec.reason = Some(e.to_string());
-            return (rec, 0, None);
-        }
-    };
-    let mut on_tick = |t: &crate::scheduler::TickRecord| match writer.as_mut() {
-        Some(w) => w.write_tick(t).map_err(|e| crate::scheduler::RunError::Record(e.to_string())),
-        None => Ok(()),
-    };
-    let run = match transport {
-        TrialTransport::Direct => execute_direct_with(&scn, &mut on_tick),
-        TrialTransport::Nodes(t) => execute_with(&scn, t, Mode::Lockstep, &mut on_tick),
-    };
-    if let Some(w) = writer {
-        match w.finish() {
-            Ok(p) => eprintln!("recorded {}", p.display()),
-            Err(e) => eprintln!("cannot finish the record log: {e}"),
-        }
-    }
-    match run {
-        Err(e) => {
-            rec.reason = Some(format!("run failed: {e}"));
-            (rec, 0, None)
-        }
-        Ok(o) => {
-            let m = TrialMetrics::from_run(&o.records, &o.metrics, plan.warmup_s());
-            rec.reason = m.failure(scn.telescope.fov_half_angle_deg);
-            if rec.reason.is_none() {
-                rec.status = "ok".into();
+    let mut files = match files_in {
+        None => None,
+        Some(dir) => {
+            let made = OutputDir::create(dir)
+                .map_err(CommandError::from)
+                .and_then(|d| RunFiles::create(d, record, &scn, transport_name(transport), Mode::Lockstep));
+            match made {
+                Ok(f) => Some(f),
+                Err(e) => return failed(rec, e.to_string()),
             }
-            let ticks = m.ticks;
-            rec.metrics = Some(m);
-            (rec, ticks, keep.then_some(o))
+        }
+    };
+    let mut on_tick = |t: &TickRecord, m: &TickMetrics| files.as_mut().map_or(Ok(()), |f| f.push(t, m));
+    let warmup_s = plan.warmup_s();
+    let run = match transport {
+        TrialTransport::Direct => execute_direct_partial(&scn, stop, warmup_s, &mut on_tick),
+        TrialTransport::Nodes(t) => execute_partial(&scn, t, Mode::Lockstep, stop, warmup_s, &mut on_tick),
+    };
+    let (o, failure) = match run {
+        Err(e) => return failed(rec, format!("run failed: {e}")),
+        Ok(r) => r,
+    };
+    let interrupted = matches!(failure, Some(RunError::Interrupted { .. }));
+    let mut written = vec![];
+    if let Some(f) = files {
+        match f.finish(&o) {
+            Ok(w) => written = w,
+            Err(e) => eprintln!("trial {index}: cannot write its run outputs: {e}"),
         }
     }
+    if let Some(e) = failure {
+        let mut t = failed(rec, format!("run failed: {e}"));
+        (t.written, t.interrupted, t.ticks) = (written, interrupted, o.stats.ticks);
+        return t;
+    }
+    let m = TrialMetrics::from_stats(&o.stats);
+    rec.reason = m.failure(scn.telescope.fov_half_angle_deg);
+    if rec.reason.is_none() {
+        rec.status = "ok".into();
+    }
+    TrialRun { ticks: m.ticks, rec: TrialRecord { metrics: Some(m), ..rec }, written, interrupted: false }
 }
 
 fn print_summary(s: &CampaignSummary, work: &Work) {
@@ -163,6 +185,7 @@ fn print_summary(s: &CampaignSummary, work: &Work) {
 /// Run the campaign (or its shard, or one trial); `Ok(false)` when a trial failed.
 pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
     let plan = Plan::load(&r.file, r.trials)?;
+    let stop = r.stop.as_deref();
     let total = plan.trials();
     let root = r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("campaign-{}", plan.file.name)));
     let out = OutputDir::create(&root)?;
@@ -181,14 +204,15 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
             return Err(CommandError::Usage(format!("`--trial {k}`: the campaign has trials 0..{}", total - 1)));
         }
         let started = Instant::now();
-        let (rec, ticks, outcome) = run_trial(&plan, k, &r.transport, true, r.record.as_deref());
-        let line = serde_json::to_string(&rec).expect("trial records serialise");
-        out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
-        if let Some(o) = outcome {
-            let dir = OutputDir::create(root.join(format!("trial-{k}")))?;
-            for p in write_run_outputs(&o, &dir)? {
-                eprintln!("wrote {}", p.display());
-            }
+        let dir = root.join(format!("trial-{k}"));
+        let run = run_trial(&plan, k, &r.transport, stop, Some(&dir), r.record.as_deref());
+        let (rec, ticks) = (&run.rec, run.ticks);
+        let line = serde_json::to_string(rec).expect("trial records serialise");
+        if !run.interrupted {
+            out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
+        }
+        for p in &run.written {
+            eprintln!("wrote {}", p.display());
         }
         let wall = started.elapsed().as_secs_f64();
         println!(
@@ -198,6 +222,9 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
             ticks as f64 / wall.max(1e-9)
         );
         println!("{line}");
+        if run.interrupted {
+            return Err(CommandError::Run(RunError::Interrupted { tick: ticks }));
+        }
         return Ok(!rec.failed());
     }
     let indices: Vec<u64> = match r.shard {
@@ -213,12 +240,18 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
     let (done, failed, ticks_run) = (AtomicU64::new(0), AtomicU64::new(0), AtomicU64::new(0));
     let started = Instant::now();
     let step = (indices.len() as u64 / 10).max(1);
-    let results: Vec<String> = pool.install(|| {
+    let results: Vec<Option<String>> = pool.install(|| {
         indices
             .par_iter()
             .map(|&k| {
-                let (rec, ticks, _) = run_trial(&plan, k, &r.transport, false, None);
+                if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
+                    return None;
+                }
+                let TrialRun { rec, ticks, interrupted, .. } = run_trial(&plan, k, &r.transport, stop, None, None);
                 ticks_run.fetch_add(ticks, Ordering::Relaxed);
+                if interrupted {
+                    return None;
+                }
                 failed.fetch_add(u64::from(rec.failed()), Ordering::Relaxed);
                 let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                 bar.inc(1);
@@ -233,13 +266,15 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
                         ticks_run.load(Ordering::Relaxed) as f64 / s.max(1e-9)
                     );
                 }
-                serde_json::to_string(&rec).expect("trial records serialise")
+                Some(serde_json::to_string(&rec).expect("trial records serialise"))
             })
-            .collect()
+            .collect::<Vec<_>>()
     });
+    let interrupted = results.iter().any(Option::is_none);
+    let results: Vec<String> = results.into_iter().flatten().collect();
     bar.finish_and_clear();
     let work = Work {
-        trials: indices.len() as u64,
+        trials: results.len() as u64,
         ticks: ticks_run.load(Ordering::Relaxed),
         wall_s: started.elapsed().as_secs_f64(),
         jobs,
@@ -251,10 +286,19 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
         shard: r.shard.map(|(i, n)| [i, n]),
         levels: plan.levels.iter().map(|l| l.info.clone()).collect(),
         work,
+        interrupted_after: interrupted.then_some(results.len() as u64),
     };
     let summary = write_outputs(&out, &manifest, &results)?;
     print_summary(&summary, &work);
     eprintln!("wrote {}/{{trials.jsonl,summary.json,summary.csv,summary.svg,campaign.json}}", root.display());
+    if interrupted {
+        eprintln!(
+            "campaign interrupted: {} of {} trials finished and are in the outputs above (campaign.json says so; `campaign merge` refuses it)",
+            results.len(),
+            indices.len()
+        );
+        return Err(CommandError::Run(RunError::Interrupted { tick: 0 }));
+    }
     Ok(summary.failed == 0)
 }
 

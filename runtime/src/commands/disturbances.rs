@@ -1,7 +1,7 @@
 //! `finepoint disturbances`: the Monte Carlo disturbance-torque spectrum.
 
 use super::CommandError;
-use crate::disturbance_campaign::{run_campaign, write_outputs, CampaignOptions, HARMONIC_TOLERANCE};
+use crate::disturbance_campaign::{run_campaign_until, write_outputs, CampaignOptions, HARMONIC_TOLERANCE};
 use crate::output::OutputDir;
 use finepoint_plant::spacecraft::InertiaDispersion;
 use finepoint_plant::validate::{in_range, non_negative, ConfigError};
@@ -27,13 +27,19 @@ pub struct DisturbancesRequest {
     pub out: PathBuf,
     /// Print summary.json to stdout instead of text.
     pub json: bool,
+    /// Set by SIGINT/SIGTERM: the trials that finished are written, then exit 130/143.
+    pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
 }
 
 /// Run the campaign, write its files, print its summary.
 pub fn run(r: &DisturbancesRequest) -> Result<(), CommandError> {
     r.options.validate()?;
     let out = OutputDir::create(&r.out)?;
-    let result = run_campaign(&r.options, true)?;
+    let interrupted = || CommandError::Run(crate::scheduler::RunError::Interrupted { tick: 0 });
+    let Some((result, stopped)) = run_campaign_until(&r.options, true, r.stop.as_deref())? else {
+        eprintln!("disturbances interrupted before any trial finished: nothing written");
+        return Err(interrupted());
+    };
     let written = write_outputs(&result, &out)?;
     let s = &result.summary;
     if r.json {
@@ -85,6 +91,14 @@ pub fn run(r: &DisturbancesRequest) -> Result<(), CommandError> {
     }
     for p in written {
         eprintln!("wrote {}", p.display());
+    }
+    if stopped {
+        eprintln!(
+            "disturbances interrupted: {} of {} trials finished; the files above combine just those",
+            result.trials.len(),
+            r.options.trials
+        );
+        return Err(interrupted());
     }
     Ok(())
 }

@@ -4,12 +4,11 @@ use super::CommandError;
 use crate::output::OutputDir;
 use crate::record::{LogHeader, LogWriter};
 use crate::run_report::{
-    digest_records, pointing_plot, tick_metrics, trajectory_rows, FlightModelSummary, InertiaSummary, Latency, Processes,
-    RunSummary, TickMetrics,
+    FlightModelSummary, InertiaSummary, Latency, Processes, RunStats, RunSummary, TickMetrics, TrajectoryWriter,
 };
 use crate::scenario::{load_scenario, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
-use crate::scheduler::{run_inproc, run_ipc, DriveOutcome, Mode, RunError, TickRecord};
+use crate::scheduler::{run_inproc, run_ipc, Mode, RunError, TickRecord};
 use finepoint_controller::ControllerKind;
 use std::path::PathBuf;
 
@@ -32,34 +31,62 @@ pub struct RunRequest {
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
 }
 
-/// A run's records, metrics, latency and summary (of the ticks finished,
-/// when it ended early: see `summary.status`).
+/// What a finished tick goes to besides the running statistics (the log
+/// writer, trajectory.csv, a test that keeps the ticks): the tick and its
+/// metrics, in tick order.
+pub type TickSink<'a> = &'a mut dyn FnMut(&TickRecord, &TickMetrics) -> Result<(), RunError>;
+
+/// A run's running statistics and summary (of the ticks finished, when it
+/// ended early: see `summary.status`). No tick is kept: each went through
+/// the statistics and the sink and was dropped.
 pub struct RunOutcome {
     /// The scenario that ran.
     pub scenario: Scenario,
-    /// Per tick.
-    pub records: Vec<TickRecord>,
-    /// Per-tick metrics.
-    pub metrics: Vec<TickMetrics>,
-    /// Latency histograms.
-    pub latency: Latency,
+    /// Running statistics (latency histograms, digest, windows).
+    pub stats: RunStats,
     /// The summary.
     pub summary: RunSummary,
 }
 
-/// Run a loaded scenario and summarise it (no files written).
-pub fn execute(scn: &Scenario, transport: &Transport, mode: Mode) -> Result<RunOutcome, CommandError> {
-    execute_with(scn, transport, mode, &mut |_| Ok(()))
+/// A run with every tick kept in memory beside its outcome — for tests and
+/// short analyses; memory grows with the run (the CLI streams instead).
+pub struct Collected {
+    /// The outcome.
+    pub run: RunOutcome,
+    /// Every finished tick.
+    pub records: Vec<TickRecord>,
+    /// Its metrics.
+    pub metrics: Vec<TickMetrics>,
 }
 
-/// As [`execute`], with `on_tick` called for every finished tick (recording).
+/// A collected run reads like its outcome (`o.summary`, `o.stats`).
+impl std::ops::Deref for Collected {
+    type Target = RunOutcome;
+    fn deref(&self) -> &RunOutcome {
+        &self.run
+    }
+}
+
+/// Run a loaded scenario, keeping every tick (no files written).
+pub fn execute(scn: &Scenario, transport: &Transport, mode: Mode) -> Result<Collected, CommandError> {
+    let (mut records, mut metrics) = (Vec::new(), Vec::new());
+    let run = execute_with(scn, transport, mode, &mut |r, m| {
+        records.push(*r);
+        metrics.push(*m);
+        Ok(())
+    })?;
+    Ok(Collected { run, records, metrics })
+}
+
+/// Run a loaded scenario and summarise it, `on_tick` called for every
+/// finished tick (recording); an early end is an error.
 pub fn execute_with(
     scn: &Scenario,
     transport: &Transport,
     mode: Mode,
-    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+    on_tick: TickSink<'_>,
 ) -> Result<RunOutcome, CommandError> {
-    match execute_partial(scn, transport, mode, None, on_tick)? {
+    match execute_partial(scn, transport, mode, None, 0.0, on_tick)? {
         (o, None) => Ok(o),
         (_, Some(e)) => Err(e.into()),
     }
@@ -96,87 +123,102 @@ pub fn check_mode(scn: &Scenario, mode: Mode) -> Result<(), CommandError> {
 /// returns its outcome over the ticks it finished (status "failed" or
 /// "interrupted", with the reason), with the failure beside it. Errors
 /// before the first tick (a bad request, a node that cannot start) are Err.
+/// Ticks at t ≥ `measured_from_s` make the measured window.
 pub fn execute_partial(
     scn: &Scenario,
     transport: &Transport,
     mode: Mode,
     stop: Option<&std::sync::atomic::AtomicBool>,
-    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+    measured_from_s: f64,
+    on_tick: TickSink<'_>,
 ) -> Result<(RunOutcome, Option<RunError>), CommandError> {
     check_mode(scn, mode)?;
+    let mut stats = new_stats(scn, mode, measured_from_s);
+    let mut feed = |r: &TickRecord| {
+        let m = stats.push(r);
+        on_tick(r, &m)
+    };
     let (outcome, processes) = match transport {
         Transport::Inproc => {
             let pid = std::process::id();
-            (run_inproc(scn, mode, stop, on_tick)?, Processes { scheduler: pid, estimator: pid, controller: pid })
+            (run_inproc(scn, mode, stop, &mut feed)?, Processes { scheduler: pid, estimator: pid, controller: pid })
         }
         Transport::Ipc(opts) => {
-            let (r, p) = run_ipc(scn, mode, opts, on_tick)?;
+            let (r, p) = run_ipc(scn, mode, opts, &mut feed)?;
             (r, Processes { scheduler: p.scheduler, estimator: p.estimator, controller: p.controller })
         }
     };
-    let DriveOutcome { records, failure } = outcome;
     let placement = match transport {
         Transport::Inproc => "in-process threads, unpinned".to_string(),
         Transport::Ipc(o) => crate::process::placement(o.pin),
     };
-    let o = summarise_run(scn, transport.name(), placement, mode, records, processes, failure.as_ref())?;
-    Ok((o, failure))
+    let o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
+    Ok((o, outcome.failure))
 }
 
-/// As [`execute`] (lockstep), with the estimator and controller called
+/// As [`execute_with`] (lockstep), with the estimator and controller called
 /// directly on the scheduler's thread ([`crate::campaign::run_direct`]): the
 /// same node code and digest, no thread hand-offs. Campaigns use it.
 pub fn execute_direct(scn: &Scenario) -> Result<RunOutcome, CommandError> {
-    execute_direct_with(scn, &mut |_| Ok(()))
+    match execute_direct_partial(scn, None, 0.0, &mut |_, _| Ok(()))? {
+        (o, None) => Ok(o),
+        (_, Some(e)) => Err(e.into()),
+    }
 }
 
-/// As [`execute_direct`], with `on_tick` called for every finished tick (recording).
-pub fn execute_direct_with(
+/// As [`execute_partial`] (lockstep) with the nodes called directly
+/// ([`execute_direct`]).
+pub fn execute_direct_partial(
     scn: &Scenario,
-    on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
-) -> Result<RunOutcome, CommandError> {
+    stop: Option<&std::sync::atomic::AtomicBool>,
+    measured_from_s: f64,
+    on_tick: TickSink<'_>,
+) -> Result<(RunOutcome, Option<RunError>), CommandError> {
     check_mode(scn, Mode::Lockstep)?;
-    let DriveOutcome { records, failure } = crate::campaign::run_direct(scn, on_tick)?;
-    if let Some(e) = failure {
-        return Err(e.into());
-    }
+    let mut stats = new_stats(scn, Mode::Lockstep, measured_from_s);
+    let outcome = crate::campaign::run_direct(scn, stop, &mut |r| {
+        let m = stats.push(r);
+        on_tick(r, &m)
+    })?;
     let pid = std::process::id();
     let processes = Processes { scheduler: pid, estimator: pid, controller: pid };
-    summarise_run(scn, "direct", "direct calls on the scheduler's thread".into(), Mode::Lockstep, records, processes, None)
+    let placement = "direct calls on the scheduler's thread".to_string();
+    let o = summarise_run(scn, "direct", placement, Mode::Lockstep, stats, processes, outcome.failure.as_ref())?;
+    Ok((o, outcome.failure))
 }
 
-/// Metrics, latency and summary of the finished records (status "failed"
-/// or "interrupted" with the reason when `failure` ended the run early).
+/// The paced deadline budget of `mode`, ns (0 in lockstep).
+fn budget_ns(scn: &Scenario, mode: Mode) -> u64 {
+    match mode {
+        Mode::Lockstep => 0,
+        Mode::Paced { speedup } => (scn.clock.period_s / speedup * scn.timing.deadline_fraction * 1e9) as u64,
+    }
+}
+
+/// Empty running statistics for a run of `scn` in `mode`.
+fn new_stats(scn: &Scenario, mode: Mode, measured_from_s: f64) -> RunStats {
+    let latency = Latency::new(budget_ns(scn, mode), matches!(mode, Mode::Paced { .. }));
+    RunStats::new(scn.target.attitude(), scn.target.direction_n(), scn.clock.period_s, measured_from_s, latency)
+}
+
+/// The summary of a run's statistics (status "failed" or "interrupted"
+/// with the reason when `failure` ended the run early).
 fn summarise_run(
     scn: &Scenario,
     transport: &str,
     placement: String,
     mode: Mode,
-    records: Vec<TickRecord>,
+    stats: RunStats,
     processes: Processes,
     failure: Option<&RunError>,
 ) -> Result<RunOutcome, CommandError> {
     let flight = scn.flight_model()?;
     let plant_inertia = scn.true_spacecraft()?.inertia_b_kg_m2;
-    let q_target = scn.target.attitude();
-    let target_n = scn.target.direction_n();
-    let metrics: Vec<TickMetrics> = records
-        .iter()
-        .enumerate()
-        .map(|(i, r)| {
-            tick_metrics(r, &q_target, &target_n, i.checked_sub(1).map(|j| records[j].truth.disturbance_b_nm), scn.clock.period_s)
-        })
-        .collect();
     let controller = match scn.controller.kind {
         ControllerKind::Mpc => "mpc",
         ControllerKind::Lqr => "lqr",
     };
-    let (paced, budget_ns) = match mode {
-        Mode::Lockstep => (false, 0),
-        Mode::Paced { speedup } => (true, (scn.clock.period_s / speedup * scn.timing.deadline_fraction * 1e9) as u64),
-    };
-    let latency = Latency::from_records(&records, budget_ns, paced);
-    let mut summary = RunSummary::new(&scn.name, scn.seed, transport, controller, &records, &metrics, digest_records(&records));
+    let mut summary = RunSummary::new(&scn.name, scn.seed, transport, controller, &stats);
     let rows = |m: &nalgebra::Matrix3<f64>| [0, 1, 2].map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]);
     summary.plant = InertiaSummary { inertia_kg_m2: rows(&plant_inertia) };
     summary.flight_model = FlightModelSummary {
@@ -187,16 +229,14 @@ fn summarise_run(
         compute_delay_s: scn.timing.compute_delay_s,
     };
     summary.mpc.accept_almost_solved = scn.controller.accept_almost_solved;
-    summary.mode = if paced { "paced" } else { "lockstep" }.to_string();
+    summary.mode = if matches!(mode, Mode::Paced { .. }) { "paced" } else { "lockstep" }.to_string();
     summary.processes = processes;
     summary.placement = placement;
-    summary.latency = latency.summary();
-    summary.deadline = latency.deadline.clone();
     if let Some(e) = failure {
         summary.status = if matches!(e, RunError::Interrupted { .. }) { "interrupted" } else { "failed" }.to_string();
         summary.reason = Some(e.to_string());
     }
-    Ok(RunOutcome { scenario: scn.clone(), records, metrics, latency, summary })
+    Ok(RunOutcome { scenario: scn.clone(), stats, summary })
 }
 
 fn print_summary(s: &RunSummary) {
@@ -271,40 +311,70 @@ pub fn create_log(path: &std::path::Path, scn: &Scenario, transport: &str, mode:
     LogWriter::create(path, &header).map_err(|e| CommandError::Usage(format!("cannot create {}: {e}", path.display())))
 }
 
-/// Write a finished run's trajectory.csv, pointing.svg, latency.{hgrm,svg}
-/// and summary.json into `out` (`finepoint run` and `campaign --trial K`).
-pub fn write_run_outputs(o: &RunOutcome, out: &OutputDir) -> Result<Vec<PathBuf>, CommandError> {
-    let scn = &o.scenario;
-    let rows = trajectory_rows(&o.records, &o.metrics);
-    Ok(vec![
-        out.write_csv("trajectory.csv", &rows)?,
-        pointing_plot(&rows, &format!("{}: line-of-sight error, {} ticks", scn.name, rows.len()), out)?,
-        o.latency.write_hgrm(out, scn.clock.duration_s)?,
-        o.latency.write_svg(out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
-        out.write_json("summary.json", &o.summary)?,
-    ])
+/// The files of one run, written as it goes: trajectory.csv streams row by
+/// row, the log (with `--record`) record by record; the plots and the
+/// summary follow at the end ([`RunFiles::finish`]).
+pub struct RunFiles {
+    out: OutputDir,
+    trajectory: TrajectoryWriter,
+    log: Option<LogWriter>,
+}
+
+impl RunFiles {
+    /// Start the files of a run of `scn` in `out` (and the log at `record`).
+    pub fn create(
+        out: OutputDir,
+        record: Option<&std::path::Path>,
+        scn: &Scenario,
+        transport: &str,
+        mode: Mode,
+    ) -> Result<Self, CommandError> {
+        let log = match record {
+            Some(path) => Some(create_log(path, scn, transport, mode)?),
+            None => None,
+        };
+        Ok(Self { trajectory: TrajectoryWriter::create(&out)?, out, log })
+    }
+
+    /// Take one finished tick.
+    pub fn push(&mut self, r: &TickRecord, m: &TickMetrics) -> Result<(), RunError> {
+        self.trajectory.push(r, m).map_err(|e| RunError::Record(e.to_string()))?;
+        match self.log.as_mut() {
+            Some(w) => w.write_tick(r).map_err(|e| RunError::Record(e.to_string())),
+            None => Ok(()),
+        }
+    }
+
+    /// Finish trajectory.csv and the log, write pointing.svg,
+    /// latency.{hgrm,svg} and summary.json; returns every path written.
+    pub fn finish(self, o: &RunOutcome) -> Result<Vec<PathBuf>, CommandError> {
+        let scn = &o.scenario;
+        let (csv, trace) = self.trajectory.finish()?;
+        let latency = &o.stats.latency;
+        let title = format!("{}: line-of-sight error, {} ticks", scn.name, o.summary.ticks);
+        let mut written = vec![
+            csv,
+            trace.plot(&title, &self.out)?,
+            latency.write_hgrm(&self.out, scn.clock.duration_s)?,
+            latency.write_svg(&self.out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
+            self.out.write_json("summary.json", &o.summary)?,
+        ];
+        if let Some(w) = self.log {
+            let records = w.records();
+            written.push(w.finish().map_err(|e| CommandError::Usage(format!("cannot finish the record log: {e}")))?);
+            eprintln!("recorded {records} records");
+        }
+        Ok(written)
+    }
 }
 
 /// Load, run, write trajectory.csv, pointing.svg, summary.json, latency.{hgrm,svg}, print.
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
     let scn = load_scenario(&r.scenario)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
-    let mut writer = match &r.record {
-        Some(path) => Some(create_log(path, &scn, r.transport.name(), r.mode)?),
-        None => None,
-    };
-    let mut on_tick = |t: &TickRecord| match writer.as_mut() {
-        Some(w) => w.write_tick(t).map_err(|e| RunError::Record(e.to_string())),
-        None => Ok(()),
-    };
-    let (o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), &mut on_tick)?;
-    let mut written = write_run_outputs(&o, &out)?;
-    if let Some(w) = writer {
-        let records = w.records();
-        let path = w.finish().map_err(|e| CommandError::Usage(format!("cannot finish the record log: {e}")))?;
-        eprintln!("recorded {records} records");
-        written.push(path);
-    }
+    let mut files = RunFiles::create(out, r.record.as_deref(), &scn, r.transport.name(), r.mode)?;
+    let (o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;
+    let written = files.finish(&o)?;
     if r.json {
         let text = serde_json::to_string_pretty(&o.summary).map_err(|e| CommandError::Usage(format!("summary: {e}")))?;
         println!("{text}");

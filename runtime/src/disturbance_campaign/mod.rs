@@ -15,7 +15,7 @@ pub use check::{
     HARMONICS_NAMED, HARMONIC_TOLERANCE,
 };
 pub use report::{write_outputs, SpectrumRow, Summary, TrialRow, SPECTRUM_CSV_COMMENT};
-pub use trial::{run_trial, TrialResult, TrialSetup};
+pub use trial::{run_trial, run_trial_until, TrialResult, TrialSetup};
 
 use crate::progress;
 use crate::spectrum::Spectrum;
@@ -120,23 +120,45 @@ fn envelope(trials: &[TrialResult], pick: impl Fn(&TrialResult) -> &Spectrum) ->
 
 /// Run every trial (in parallel on all cores) and combine them.
 pub fn run_campaign(opts: &CampaignOptions, show_progress: bool) -> Result<CampaignResult, ConfigError> {
+    Ok(run_campaign_until(opts, show_progress, None)?.expect("without a stop flag every trial (≥ 1) runs").0)
+}
+
+/// As [`run_campaign`], stopped soon after `stop` is set: then no new trial
+/// starts, running ones are abandoned, and the result combines the trials
+/// that finished (`true` beside it says it was stopped). Stopped before any
+/// trial finished: `Ok(None)`.
+pub fn run_campaign_until(
+    opts: &CampaignOptions,
+    show_progress: bool,
+    stop: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<Option<(CampaignResult, bool)>, ConfigError> {
     opts.validate()?;
     let bar = progress::bar(opts.trials, "disturbance trials", show_progress);
-    let trials: Vec<TrialResult> = (0..opts.trials)
+    let stopped = || stop.is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed));
+    let trials: Vec<Option<TrialResult>> = (0..opts.trials)
         .into_par_iter()
         .map(|i| {
-            let r = run_trial(&TrialSetup::draw(opts, i), opts.periods, opts.sample_rate_hz);
+            if stopped() {
+                return None;
+            }
+            let r = run_trial_until(&TrialSetup::draw(opts, i), opts.periods, opts.sample_rate_hz, stop);
             bar.inc(1);
             r
         })
         .collect();
     bar.finish_and_clear();
+    let interrupted = trials.iter().any(Option::is_none);
+    let trials: Vec<TrialResult> = trials.into_iter().flatten().collect();
+    if trials.is_empty() {
+        return Ok(None);
+    }
     let envelopes = Envelopes {
         total: envelope(&trials, |t| &t.spectra.total),
         gravity_gradient: envelope(&trials, |t| &t.spectra.gravity_gradient),
         drag: envelope(&trials, |t| &t.spectra.drag),
         solar: envelope(&trials, |t| &t.spectra.solar),
     };
-    let summary = Summary::from_results(opts, &trials, &envelopes);
-    Ok(CampaignResult { trials, envelopes, summary })
+    let finished = CampaignOptions { trials: trials.len() as u64, ..opts.clone() };
+    let summary = Summary::from_results(&finished, &trials, &envelopes);
+    Ok(Some((CampaignResult { trials, envelopes, summary }, interrupted)))
 }

@@ -74,6 +74,19 @@ fn rms_detrended(v: &[Vector3<f64>]) -> f64 {
 /// Integrate one trial for `periods` orbital periods, sampling the torques
 /// at `fs_hz`, and take their spectra.
 pub fn run_trial(setup: &TrialSetup, periods: f64, fs_hz: f64) -> TrialResult {
+    run_trial_until(setup, periods, fs_hz, None).expect("no stop flag, so the trial completes")
+}
+
+/// Samples integrated between two looks at the stop flag (≈ 1 ms of work).
+const STOP_CHECK_SAMPLES: usize = 1024;
+
+/// As [`run_trial`], abandoned (None) soon after `stop` is set.
+pub fn run_trial_until(
+    setup: &TrialSetup,
+    periods: f64,
+    fs_hz: f64,
+    stop: Option<&std::sync::atomic::AtomicBool>,
+) -> Option<TrialResult> {
     let period_s = setup.elements.period_s();
     let n = (periods * period_s * fs_hz).floor() as usize;
     let dt = 1.0 / fs_hz;
@@ -83,6 +96,9 @@ pub fn run_trial(setup: &TrialSetup, periods: f64, fs_hz: f64) -> TrialResult {
     let mut shadowed = 0usize;
     let jd0 = setup.epoch.jd_utc();
     for k in 0..n {
+        if k % STOP_CHECK_SAMPLES == 0 && stop.is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed)) {
+            return None;
+        }
         let t = k as f64 * dt;
         let inputs = DisturbanceInputs::at(orbit.state(), jd0 + t / 86_400.0, &setup.q_bn);
         if inputs.shadow < 1.0 {
@@ -102,7 +118,7 @@ pub fn run_trial(setup: &TrialSetup, periods: f64, fs_hz: f64) -> TrialResult {
         drag: asd_vector(&drag, fs_hz, &mut planner),
         solar: asd_vector(&srp, fs_hz, &mut planner),
     };
-    TrialResult {
+    Some(TrialResult {
         setup: setup.clone(),
         orbital_frequency_hz: 1.0 / period_s,
         samples: n,
@@ -110,5 +126,5 @@ pub fn run_trial(setup: &TrialSetup, periods: f64, fs_hz: f64) -> TrialResult {
         rms_by_source_nm: [rms_detrended(&gg) * 1e-6, rms_detrended(&drag) * 1e-6, rms_detrended(&srp) * 1e-6],
         shadow_fraction: shadowed as f64 / n as f64,
         spectra,
-    }
+    })
 }

@@ -2,29 +2,41 @@
 //! (timing stamps excluded), in order — sensors, estimate, command per tick.
 
 use crate::record::Log;
-use crate::scheduler::TickRecord;
 use finepoint_msgs::{Command, Deterministic, Estimate, SensorSample};
 use sha2::{Digest, Sha256};
 
-fn digest<'a>(ticks: impl Iterator<Item = (&'a SensorSample, &'a Estimate, &'a Command)>) -> String {
-    let mut h = Sha256::new();
-    let mut buf = Vec::with_capacity(4096);
-    for (s, e, c) in ticks {
-        buf.clear();
-        s.write_deterministic(&mut buf);
-        e.write_deterministic(&mut buf);
-        c.write_deterministic(&mut buf);
-        h.update(&buf);
-    }
-    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+/// The digest built one tick at a time (a run streams its ticks through it).
+#[derive(Clone)]
+pub struct Digester {
+    hash: Sha256,
+    buf: Vec<u8>,
 }
 
-/// Hex SHA-256 of a run's message payloads.
-pub fn digest_records(records: &[TickRecord]) -> String {
-    digest(records.iter().map(|r| (&r.sample, &r.estimate, &r.command)))
+impl Default for Digester {
+    fn default() -> Self {
+        Self { hash: Sha256::new(), buf: Vec::with_capacity(4096) }
+    }
+}
+
+impl Digester {
+    /// Add one tick's three messages.
+    pub fn push(&mut self, s: &SensorSample, e: &Estimate, c: &Command) {
+        self.buf.clear();
+        s.write_deterministic(&mut self.buf);
+        e.write_deterministic(&mut self.buf);
+        c.write_deterministic(&mut self.buf);
+        self.hash.update(&self.buf);
+    }
+
+    /// Hex SHA-256 of the ticks so far.
+    pub fn hex(&self) -> String {
+        self.hash.clone().finalize().iter().map(|b| format!("{b:02x}")).collect()
+    }
 }
 
 /// The same digest recomputed from a log.
 pub fn digest_log(log: &Log) -> String {
-    digest(log.ticks.iter().map(|t| (&t.sample, &t.estimate, &t.command)))
+    let mut d = Digester::default();
+    log.ticks.iter().for_each(|t| d.push(&t.sample, &t.estimate, &t.command));
+    d.hex()
 }

@@ -63,6 +63,8 @@ pub struct Latency {
     pub histograms: BTreeMap<&'static str, Histogram<u64>>,
     /// Deadline accounting.
     pub deadline: DeadlineSummary,
+    /// Whether release jitter is measured (paced mode).
+    paced: bool,
 }
 
 fn put(h: &mut BTreeMap<&'static str, Histogram<u64>>, name: &str, ns: u64) {
@@ -74,50 +76,54 @@ fn new_hist() -> Histogram<u64> {
 }
 
 impl Latency {
-    /// Build from the records; `budget_ns` is the paced deadline (0 = lockstep).
-    pub fn from_records(records: &[TickRecord], budget_ns: u64, paced: bool) -> Self {
-        let mut h: BTreeMap<&'static str, Histogram<u64>> = HISTOGRAMS.iter().map(|n| (*n, new_hist())).collect();
+    /// Empty histograms; `budget_ns` is the paced deadline (0 = lockstep),
+    /// `paced` whether release jitter is measured.
+    pub fn new(budget_ns: u64, paced: bool) -> Self {
+        Self {
+            histograms: HISTOGRAMS.iter().map(|n| (*n, new_hist())).collect(),
+            deadline: DeadlineSummary { budget_ns, misses: 0, late_arrivals: 0, worst_overrun_ns: 0 },
+            paced,
+        }
+    }
+
+    /// Add one finished tick.
+    pub fn record(&mut self, r: &TickRecord) {
+        let h = &mut self.histograms;
         let rec = |h: &mut BTreeMap<&'static str, Histogram<u64>>, name: &str, later: u64, earlier: u64| {
             if later > 0 && earlier > 0 && later >= earlier {
                 put(h, name, later - earlier);
             }
         };
-        let (mut misses, mut late_arrivals, mut worst) = (0, 0, 0);
-        for r in records {
-            let (s, e, c, t) = (&r.sample, &r.estimate, &r.command, &r.timing);
-            rec(&mut h, "sensors_to_estimator", e.received_mono_ns, s.publish_mono_ns);
-            if e.compute_ns > 0 {
-                put(&mut h, "estimator_compute", e.compute_ns);
-            }
-            if t.missed {
-                misses += 1;
-                let late_ns = t.late_command_received_mono_ns;
-                if late_ns > 0 {
-                    // The command came after its deadline: its lateness and its loop time count.
-                    late_arrivals += 1;
-                    let over = late_ns.saturating_sub(t.release_mono_ns.saturating_add(budget_ns));
-                    put(&mut h, "overrun", over);
-                    worst = worst.max(over);
-                    rec(&mut h, "end_to_end", late_ns, t.release_mono_ns);
-                }
-                continue;
-            }
-            rec(&mut h, "estimator_to_controller", c.received_mono_ns, e.publish_mono_ns);
-            rec(&mut h, "controller_to_scheduler", t.command_received_mono_ns, c.publish_mono_ns);
-            rec(&mut h, "end_to_end", t.command_received_mono_ns, t.release_mono_ns);
-            if c.compute_ns > 0 {
-                put(&mut h, "controller_compute", c.compute_ns);
-            }
-            if c.solve_ns > 0 {
-                put(&mut h, "controller_solve", c.solve_ns);
-            }
+        let (s, e, c, t) = (&r.sample, &r.estimate, &r.command, &r.timing);
+        if self.paced {
+            put(h, "release_jitter", t.release_jitter_ns);
         }
-        if paced {
-            for r in records {
-                put(&mut h, "release_jitter", r.timing.release_jitter_ns);
-            }
+        rec(h, "sensors_to_estimator", e.received_mono_ns, s.publish_mono_ns);
+        if e.compute_ns > 0 {
+            put(h, "estimator_compute", e.compute_ns);
         }
-        Self { histograms: h, deadline: DeadlineSummary { budget_ns, misses, late_arrivals, worst_overrun_ns: worst } }
+        if t.missed {
+            self.deadline.misses += 1;
+            let late_ns = t.late_command_received_mono_ns;
+            if late_ns > 0 {
+                // The command came after its deadline: its lateness and its loop time count.
+                self.deadline.late_arrivals += 1;
+                let over = late_ns.saturating_sub(t.release_mono_ns.saturating_add(self.deadline.budget_ns));
+                put(h, "overrun", over);
+                self.deadline.worst_overrun_ns = self.deadline.worst_overrun_ns.max(over);
+                rec(h, "end_to_end", late_ns, t.release_mono_ns);
+            }
+            return;
+        }
+        rec(h, "estimator_to_controller", c.received_mono_ns, e.publish_mono_ns);
+        rec(h, "controller_to_scheduler", t.command_received_mono_ns, c.publish_mono_ns);
+        rec(h, "end_to_end", t.command_received_mono_ns, t.release_mono_ns);
+        if c.compute_ns > 0 {
+            put(h, "controller_compute", c.compute_ns);
+        }
+        if c.solve_ns > 0 {
+            put(h, "controller_solve", c.solve_ns);
+        }
     }
 
     /// Percentiles of every non-empty histogram.

@@ -4,11 +4,13 @@
 mod digest;
 mod latency;
 mod metrics;
+mod stats;
 mod summary;
 mod trajectory;
 
-pub use digest::{digest_log, digest_records};
+pub use digest::{digest_log, Digester};
 pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS};
 pub use metrics::{tick_metrics, TickMetrics};
-pub use summary::{FlightModelSummary, InertiaSummary, MpcSummary, Processes, Rejected, RunSummary, SolveTimes};
-pub use trajectory::{pointing_plot, trajectory_rows, TrajectoryRow};
+pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
+pub use summary::{FlightModelSummary, InertiaSummary, MpcSummary, Processes, Rejected, RunSummary, SolveTimes, SETTLE_S};
+pub use trajectory::{PointingTrace, TrajectoryRow, TrajectoryWriter};

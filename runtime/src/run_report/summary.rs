@@ -1,10 +1,7 @@
 //! summary.json of a closed-loop run.
 
-use super::metrics::TickMetrics;
-use crate::scheduler::TickRecord;
-use finepoint_msgs::status;
+use super::stats::RunStats;
 use finepoint_plant::constants::ARCSEC_RAD;
-use hdrhistogram::Histogram;
 use serde::Serialize;
 
 /// Solve-time percentiles, µs.
@@ -151,110 +148,58 @@ pub struct Processes {
     pub controller: u32,
 }
 
-fn rms(v: impl Iterator<Item = f64>) -> f64 {
-    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x * x, n + 1));
-    if n == 0 {
-        0.0
-    } else {
-        (s / n as f64).sqrt()
-    }
-}
-
 /// Settling time excluded from the "settled" figures, s.
 pub const SETTLE_S: f64 = 60.0;
 
 impl RunSummary {
-    /// Summarise a run.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        scenario: &str,
-        seed: u64,
-        transport: &str,
-        controller: &str,
-        records: &[TickRecord],
-        metrics: &[TickMetrics],
-        digest: String,
-    ) -> Self {
-        let settled_from = records.iter().position(|r| r.sample.t_ns as f64 * 1e-9 >= SETTLE_S).unwrap_or(records.len());
-        let mut hist = Histogram::<u64>::new(3).expect("3 significant figures is valid");
-        let mut iters = Histogram::<u64>::new(3).expect("valid");
-        let (mut solved, mut almost, mut fallbacks, mut no_estimate) = (0, 0, 0, 0);
-        let (mut rejected, mut gate_recovered) = (Rejected::default(), Rejected::default());
-        let mut outliers = 0;
-        for r in records {
-            hist.record(r.command.solve_ns.max(1)).ok();
-            iters.record(u64::from(r.command.iterations)).ok();
-            match r.command.status {
-                status::SOLVED => solved += 1,
-                status::ALMOST_SOLVED => almost += 1,
-                status::FAILED => fallbacks += 1,
-                status::NO_ESTIMATE => no_estimate += 1,
-                _ => {}
-            }
-            rejected.telescope += u64::from(r.estimate.rejected & finepoint_msgs::rejected::TELESCOPE != 0);
-            rejected.star_tracker += u64::from(r.estimate.rejected & finepoint_msgs::rejected::STAR_TRACKER != 0);
-            gate_recovered.telescope += u64::from(r.estimate.rejected & finepoint_msgs::rejected::TELESCOPE_RECOVERED != 0);
-            gate_recovered.star_tracker += u64::from(r.estimate.rejected & finepoint_msgs::rejected::STAR_TRACKER_RECOVERED != 0);
-            outliers += u64::from(r.truth.telescope_outlier);
-        }
+    /// Summarise a run from its running statistics.
+    pub fn new(scenario: &str, seed: u64, transport: &str, controller: &str, stats: &RunStats) -> Self {
         let us = |ns: u64| ns as f64 / 1e3;
-        let mean = |v: &mut dyn Iterator<Item = f64>| {
-            let (s, n) = v.filter(|x| x.is_finite()).fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
-            if n == 0 {
-                f64::NAN
-            } else {
-                s / n as f64
-            }
-        };
+        let arcsec = |rad: f64| rad / ARCSEC_RAD;
+        let c = &stats.counts;
         Self {
             status: "completed".to_string(),
             reason: None,
-            tick_reached: records.len() as u64,
+            tick_reached: stats.ticks,
             scenario: scenario.to_string(),
             seed,
             transport: transport.to_string(),
-            ticks: records.len() as u64,
+            ticks: stats.ticks,
             controller: controller.to_string(),
-            rms_los_arcsec: rms(metrics.iter().map(|m| m.los_err_rad)) / ARCSEC_RAD,
-            rms_los_settled_arcsec: rms(metrics[settled_from..].iter().map(|m| m.los_err_rad)) / ARCSEC_RAD,
-            rms_los_substep_arcsec: {
-                let n = records.len().max(1) as f64;
-                (records.iter().map(|r| r.interval.los_err_sq_mean_rad2).sum::<f64>() / n).sqrt() / ARCSEC_RAD
-            },
-            rms_attitude_3axis_arcsec: rms(metrics.iter().map(|m| m.attitude_err_true_rad.norm())) / ARCSEC_RAD,
-            max_abs_torque_nm: records.iter().flat_map(|r| r.command.torque_b_nm).fold(0.0, |m: f64, v| m.max(v.abs())),
+            rms_los_arcsec: arcsec(stats.whole.los_rad.value_or(0.0)),
+            rms_los_settled_arcsec: arcsec(stats.settled.los_rad.value_or(0.0)),
+            rms_los_substep_arcsec: arcsec(stats.rms_los_substep_rad()),
+            rms_attitude_3axis_arcsec: arcsec(stats.whole.attitude_3axis_rad.value_or(0.0)),
+            max_abs_torque_nm: stats.max_abs_torque_nm,
             plant: InertiaSummary::default(),
             flight_model: FlightModelSummary::default(),
             mpc: MpcSummary {
-                solved,
-                almost_solved: almost,
-                fallbacks,
-                no_estimate,
+                solved: c.solved,
+                almost_solved: c.almost_solved,
+                fallbacks: c.fallbacks,
+                no_estimate: c.no_estimate,
                 accept_almost_solved: true,
                 solve_us: SolveTimes {
-                    p50: us(hist.value_at_quantile(0.5)),
-                    p99: us(hist.value_at_quantile(0.99)),
-                    max: us(hist.max()),
+                    p50: us(stats.solve_ns.value_at_quantile(0.5)),
+                    p99: us(stats.solve_ns.value_at_quantile(0.99)),
+                    max: us(stats.solve_ns.max()),
                 },
-                iterations_p50: iters.value_at_quantile(0.5) as f64,
+                iterations_p50: stats.iterations.value_at_quantile(0.5) as f64,
             },
             estimator: EstimatorSummary {
-                nees_mean: mean(&mut metrics.iter().map(|m| m.nees)),
-                nees_attitude_mean: mean(&mut metrics.iter().map(|m| m.nees_attitude)),
-                rms_los_knowledge_settled_arcsec: rms(metrics[settled_from..]
-                    .iter()
-                    .map(|m| m.knowledge_err_rad.y.hypot(m.knowledge_err_rad.z)))
-                    / ARCSEC_RAD,
-                rejected,
-                gate_recovered,
-                telescope_outliers_injected: outliers,
+                nees_mean: stats.nees.value(),
+                nees_attitude_mean: stats.nees_attitude.value(),
+                rms_los_knowledge_settled_arcsec: arcsec(stats.settled.los_knowledge_rad.value_or(0.0)),
+                rejected: Rejected { telescope: c.telescope_rejected, star_tracker: c.star_tracker_rejected },
+                gate_recovered: Rejected { telescope: c.telescope_recovered, star_tracker: c.star_tracker_recovered },
+                telescope_outliers_injected: c.telescope_outliers,
             },
-            digest,
+            digest: stats.digest.hex(),
             mode: String::new(),
             processes: Processes::default(),
             placement: String::new(),
-            latency: Default::default(),
-            deadline: super::DeadlineSummary { budget_ns: 0, misses: 0, late_arrivals: 0, worst_overrun_ns: 0 },
+            latency: stats.latency.summary(),
+            deadline: stats.latency.deadline.clone(),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! trajectory.csv (one row per tick) and pointing.svg.
 
 use super::metrics::TickMetrics;
-use crate::output::{OutputDir, OutputError};
+use crate::output::{CsvStream, OutputDir, OutputError};
 use crate::plot::ScatterChart;
 use crate::scheduler::TickRecord;
 use finepoint_plant::constants::ARCSEC_RAD;
@@ -79,13 +79,11 @@ pub struct TrajectoryRow {
     pub nees: f64,
 }
 
-/// Rows for every tick.
-pub fn trajectory_rows(records: &[TickRecord], metrics: &[TickMetrics]) -> Vec<TrajectoryRow> {
-    let a = |v: f64| v / ARCSEC_RAD;
-    records
-        .iter()
-        .zip(metrics)
-        .map(|(r, m)| TrajectoryRow {
+impl TrajectoryRow {
+    /// The row of one tick.
+    pub fn new(r: &TickRecord, m: &TickMetrics) -> Self {
+        let a = |v: f64| v / ARCSEC_RAD;
+        Self {
             tick: r.sample.tick,
             t_s: r.sample.t_ns as f64 * 1e-9,
             att_err_true_x_arcsec: a(m.attitude_err_true_rad.x),
@@ -118,19 +116,132 @@ pub fn trajectory_rows(records: &[TickRecord], metrics: &[TickMetrics]) -> Vec<T
             telescope_outlier: u32::from(r.truth.telescope_outlier),
             switch_steps: r.interval.switch_steps,
             nees: m.nees,
-        })
-        .collect()
+        }
+    }
 }
 
-/// pointing.svg: yaw/pitch LOS error with a 1″ circle (like the study's figure).
-pub fn pointing_plot(rows: &[TrajectoryRow], title: &str, out: &OutputDir) -> Result<PathBuf, OutputError> {
-    ScatterChart {
-        title: title.to_string(),
-        x_label: "yaw LOS error [arcsec]".into(),
-        y_label: "pitch LOS error [arcsec]".into(),
-        points: rows.iter().map(|r| (r.los_yaw_arcsec, r.los_pitch_arcsec)).collect(),
-        circle_radius: 1.0,
-        circle_label: "1″".into(),
+/// The most points pointing.svg draws; a longer run is thinned to every
+/// 2^k-th tick, evenly in time.
+pub const MAX_POINTING_POINTS: usize = 20_000;
+
+/// The (yaw, pitch) line-of-sight points of pointing.svg, kept as the run
+/// streams: every tick until [`MAX_POINTING_POINTS`], then every second
+/// kept point is dropped and the stride doubles, so memory stays bounded
+/// and the points stay evenly spaced in time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointingTrace {
+    points: Vec<(f64, f64)>,
+    stride: u64,
+    seen: u64,
+}
+
+impl Default for PointingTrace {
+    fn default() -> Self {
+        Self { points: Vec::new(), stride: 1, seen: 0 }
     }
-    .write(out, "pointing.svg")
+}
+
+impl PointingTrace {
+    /// Offer the next tick's (yaw, pitch), arcsec.
+    pub fn push(&mut self, yaw_arcsec: f64, pitch_arcsec: f64) {
+        if self.seen % self.stride == 0 {
+            if self.points.len() == MAX_POINTING_POINTS {
+                let mut i = 0;
+                self.points.retain(|_| {
+                    i += 1;
+                    i % 2 == 1
+                });
+                self.stride *= 2;
+            }
+            if self.seen % self.stride == 0 {
+                self.points.push((yaw_arcsec, pitch_arcsec));
+            }
+        }
+        self.seen += 1;
+    }
+
+    /// The kept points.
+    pub fn points(&self) -> &[(f64, f64)] {
+        &self.points
+    }
+
+    /// Every how many ticks a point is kept.
+    pub fn stride(&self) -> u64 {
+        self.stride
+    }
+
+    /// pointing.svg: yaw/pitch LOS error with a 1″ circle (like the study's figure).
+    pub fn plot(&self, title: &str, out: &OutputDir) -> Result<PathBuf, OutputError> {
+        let title = match self.stride {
+            1 => title.to_string(),
+            n => format!("{title} (every {n}th tick)"),
+        };
+        ScatterChart {
+            title,
+            x_label: "yaw LOS error [arcsec]".into(),
+            y_label: "pitch LOS error [arcsec]".into(),
+            points: self.points.clone(),
+            circle_radius: 1.0,
+            circle_label: "1″".into(),
+        }
+        .write(out, "pointing.svg")
+    }
+}
+
+/// trajectory.csv written as the run goes, and the points of pointing.svg.
+pub struct TrajectoryWriter {
+    csv: CsvStream,
+    /// The pointing plot's points.
+    pub trace: PointingTrace,
+}
+
+impl TrajectoryWriter {
+    /// Start trajectory.csv in `out`.
+    pub fn create(out: &OutputDir) -> Result<Self, OutputError> {
+        Ok(Self { csv: out.stream_csv("trajectory.csv")?, trace: PointingTrace::default() })
+    }
+
+    /// Write one tick's row.
+    pub fn push(&mut self, r: &TickRecord, m: &TickMetrics) -> Result<(), OutputError> {
+        let row = TrajectoryRow::new(r, m);
+        self.trace.push(row.los_yaw_arcsec, row.los_pitch_arcsec);
+        self.csv.row(&row)
+    }
+
+    /// Finish trajectory.csv (renamed into place); returns its path and the trace.
+    pub fn finish(self) -> Result<(PathBuf, PointingTrace), OutputError> {
+        Ok((self.csv.finish()?, self.trace))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_trace_is_thinned_evenly_and_stays_bounded() {
+        let mut trace = PointingTrace::default();
+        let n = 5 * MAX_POINTING_POINTS as u64 + 17;
+        for k in 0..n {
+            trace.push(k as f64, 0.0);
+        }
+        let stride = trace.stride();
+        assert!(stride.is_power_of_two() && stride > 1, "stride {stride}");
+        assert!(trace.points().len() <= MAX_POINTING_POINTS);
+        // Exactly the ticks 0, stride, 2·stride, … are kept.
+        assert_eq!(trace.points().len() as u64, n.div_ceil(stride));
+        for (i, (k, _)) in trace.points().iter().enumerate() {
+            assert_eq!(*k as u64, i as u64 * stride);
+        }
+    }
+
+    #[test]
+    fn a_short_trace_keeps_every_tick() {
+        let mut trace = PointingTrace::default();
+        for k in 0..1000 {
+            trace.push(k as f64, -(k as f64));
+        }
+        assert_eq!(trace.stride(), 1);
+        assert_eq!(trace.points().len(), 1000);
+    }
 }

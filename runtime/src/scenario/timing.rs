@@ -51,9 +51,11 @@ pub struct TimingConfig {
     pub max_consecutive_misses: u64,
 }
 
-/// The most ticks a run may have: every tick's record is kept in memory
-/// until the run ends (about 2.5 kB each), so this bounds a run at a few GB.
-pub const MAX_TICKS: f64 = 1e6;
+/// The most ticks a run may have. Memory does not grow with ticks (each
+/// finished tick streams to its consumers and is dropped); the files do:
+/// trajectory.csv takes ≈ 0.45 kB per tick and a `--record` log ≈ 2.5 kB,
+/// so this bounds a run's files at ≈ 45 GB (≈ 250 GB with a log).
+pub const MAX_TICKS: f64 = 1e8;
 
 /// Reject a clock whose `duration_s / period_s` exceeds [`MAX_TICKS`] (keys are full paths).
 pub fn check_tick_count(clock: &ClockConfig) -> Result<(), ConfigError> {

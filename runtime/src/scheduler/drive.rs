@@ -90,10 +90,11 @@ impl<'a> Ports<'a> {
     }
 }
 
-/// What a drive produced: every finished tick, and why it ended early, if it did.
+/// What a drive produced: how many ticks finished (each went to
+/// `on_tick`, none is kept), and why it ended early, if it did.
 pub struct DriveOutcome {
-    /// The finished ticks (all of them, or those before the failure).
-    pub records: Vec<TickRecord>,
+    /// Ticks finished and handed to `on_tick` (all, or those before the failure).
+    pub ticks: u64,
     /// Why the run stopped before its last tick (None: it completed).
     pub failure: Option<RunError>,
 }
@@ -102,27 +103,86 @@ pub struct DriveOutcome {
 pub struct DriveOptions<'a> {
     /// Lockstep or paced.
     pub mode: Mode,
-    /// Called with every finished tick (the recorder writes it to the log).
+    /// Called with every finished tick, in tick order, once it is final
+    /// (the recorder, the trajectory writer and the running statistics);
+    /// the drive keeps no record of it.
     pub on_tick: &'a mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
 }
 
-/// Records are preallocated up to this many ticks; beyond, the Vec grows.
-const PREALLOCATED_TICKS: u64 = 1 << 16;
+/// The most ticks held back waiting for a late command (paced mode); the
+/// run fails after `[timing] max_consecutive_misses` misses in a row anyway.
+const MAX_PENDING_TICKS: usize = 4096;
 
-/// Drive the plant over any transport's scheduler-side ports. A failure or
-/// a stop ends the drive with the ticks finished so far; the nodes are sent
-/// the stop message either way.
+/// Finished ticks not yet handed on: in paced mode a tick whose command
+/// missed its deadline waits here until that command arrives late (its
+/// arrival is then stamped on it) or can no longer arrive — commands come
+/// in tick order, so an answer to a later tick settles every earlier one.
+/// In lockstep nothing ever waits. Memory is bounded by the window, not by
+/// the run's length.
+struct Pending<'a> {
+    ticks: std::collections::VecDeque<TickRecord>,
+    emitted: u64,
+    on_tick: &'a mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
+}
+
+impl Pending<'_> {
+    /// Stamp the late arrivals of commands for earlier ticks.
+    fn stamp_late(&mut self, late: &mut Vec<(u64, u64)>) {
+        for (tick, at_ns) in late.drain(..) {
+            if let Some(r) = self.ticks.iter_mut().find(|r| r.sample.tick == tick && r.timing.missed) {
+                r.timing.late_command_received_mono_ns = at_ns;
+            }
+        }
+    }
+
+    /// Add a finished tick; hand on every tick that is now final.
+    fn push(&mut self, record: TickRecord) -> Result<(), RunError> {
+        let answered = !record.timing.missed;
+        self.ticks.push_back(record);
+        if answered {
+            return self.flush();
+        }
+        while self.ticks.len() > MAX_PENDING_TICKS
+            || self.ticks.front().is_some_and(|r| !r.timing.missed || r.timing.late_command_received_mono_ns > 0)
+        {
+            self.emit_front()?;
+        }
+        Ok(())
+    }
+
+    fn emit_front(&mut self) -> Result<(), RunError> {
+        if let Some(r) = self.ticks.pop_front() {
+            (self.on_tick)(&r)?;
+            self.emitted += 1;
+        }
+        Ok(())
+    }
+
+    /// Hand on everything held.
+    fn flush(&mut self) -> Result<(), RunError> {
+        while !self.ticks.is_empty() {
+            self.emit_front()?;
+        }
+        Ok(())
+    }
+}
+
+/// Drive the plant over any transport's scheduler-side ports. Each finished
+/// tick goes to `opts.on_tick` and is dropped. A failure or a stop ends the
+/// drive with the ticks finished so far handed on; the nodes are sent the
+/// stop message either way.
 pub fn drive(scn: &Scenario, opts: DriveOptions<'_>, ports: Ports<'_>) -> DriveOutcome {
     let (sensors, estimates, commands, mut watch) = ports.split();
-    let mut records = Vec::with_capacity(scn.ticks().min(PREALLOCATED_TICKS) as usize);
-    let result = drive_ticks(scn, opts, sensors, estimates, commands, &mut watch, &mut records);
+    let mut pending = Pending { ticks: Default::default(), emitted: 0, on_tick: opts.on_tick };
+    let result = drive_ticks(scn, opts.mode, sensors, estimates, commands, &mut watch, &mut pending);
+    let flushed = pending.flush();
     let stopped = sensors.publish(&SensorSample::stop());
-    let failure = match (result, stopped) {
-        (Err(e), _) => Some(e),
-        (Ok(()), Err(e)) => Some(e.into()),
-        (Ok(()), Ok(())) => None,
+    let failure = match (result, flushed, stopped) {
+        (Err(e), _, _) | (Ok(()), Err(e), _) => Some(e),
+        (Ok(()), Ok(()), Err(e)) => Some(e.into()),
+        (Ok(()), Ok(()), Ok(())) => None,
     };
-    DriveOutcome { records, failure }
+    DriveOutcome { ticks: pending.emitted, failure }
 }
 
 /// Paced-mode bookkeeping of consecutive misses.
@@ -172,15 +232,15 @@ fn blame_silent<S: Subscriber<Estimate> + ?Sized>(e: RunError, estimates: &mut S
 #[allow(clippy::too_many_arguments)]
 fn drive_ticks(
     scn: &Scenario,
-    opts: DriveOptions<'_>,
+    mode: Mode,
     sensors: &mut dyn Publisher<SensorSample>,
     estimates: &mut dyn Subscriber<Estimate>,
     commands: &mut dyn Subscriber<Command>,
     watch: &mut Watch<'_>,
-    records: &mut Vec<TickRecord>,
+    pending: &mut Pending<'_>,
 ) -> Result<(), RunError> {
     let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
-    let period_wall_ns = match opts.mode {
+    let period_wall_ns = match mode {
         Mode::Lockstep => 0,
         Mode::Paced { speedup } => (scn.clock.period_s / speedup * 1e9) as u64,
     };
@@ -209,11 +269,7 @@ fn drive_ticks(
         timing.release_mono_ns = monotonic_ns();
         sensors.publish(&sample)?;
         let received = receive_for(commands, "controller", k, deadline, watch, Some(&mut late));
-        for (j, at_ns) in late.drain(..) {
-            if let Some(r) = records.get_mut(j as usize).filter(|r| r.timing.missed) {
-                r.timing.late_command_received_mono_ns = at_ns;
-            }
-        }
+        pending.stamp_late(&mut late);
         let command = match received.map_err(|e| blame_silent(e, estimates, k))? {
             Some(c) => {
                 finite.check(&c, "command", k)?;
@@ -232,7 +288,7 @@ fn drive_ticks(
         timing.estimate_missing = estimate.is_none();
         let estimate = estimate.unwrap_or(Estimate { tick: k, t_ns: sample.t_ns, ..Default::default() });
         finite.check(&estimate, "estimate", k)?;
-        let switch_steps = match (scn.timing.apply_command, opts.mode) {
+        let switch_steps = match (scn.timing.apply_command, mode) {
             (ApplyCommand::AtArrival, Mode::Paced { speedup }) if !timing.missed => {
                 let late_s = (timing.command_received_mono_ns - timing.release_mono_ns) as f64 * 1e-9 * speedup;
                 (late_s / scn.clock.plant_step_s).round() as usize
@@ -244,8 +300,7 @@ fn drive_ticks(
         let mut sample = sample;
         sample.publish_mono_ns = timing.release_mono_ns;
         let record = TickRecord { truth, sample, estimate, command, applied_b_nm, interval, timing };
-        (opts.on_tick)(&record)?;
-        records.push(record);
+        pending.push(record)?;
         if period_wall_ns > 0 {
             misses.count(k, &timing, scn, watch)?;
         }

@@ -1,0 +1,233 @@
+//! Running statistics of a closed-loop run: every finished tick goes
+//! through [`RunStats::push`] once and is dropped, so a run's memory does
+//! not grow with its length. The summary, a campaign trial's metrics, the
+//! latency histograms and the determinism digest are all read from here.
+
+use super::digest::Digester;
+use super::latency::Latency;
+use super::metrics::{tick_metrics, TickMetrics};
+use crate::scheduler::TickRecord;
+use finepoint_msgs::{rejected, status};
+use hdrhistogram::Histogram;
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// Root mean square, accumulated.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Rms {
+    sum_sq: f64,
+    n: u64,
+}
+
+impl Rms {
+    /// Add a value.
+    pub fn add(&mut self, x: f64) {
+        self.sum_sq += x * x;
+        self.n += 1;
+    }
+
+    /// √(Σx²/n); `empty` when nothing was added.
+    pub fn value_or(&self, empty: f64) -> f64 {
+        if self.n == 0 {
+            empty
+        } else {
+            (self.sum_sq / self.n as f64).sqrt()
+        }
+    }
+}
+
+/// Mean of the finite values added (NaN when there were none).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FiniteMean {
+    sum: f64,
+    n: u64,
+}
+
+impl FiniteMean {
+    /// Add a value; non-finite values are skipped.
+    pub fn add(&mut self, x: f64) {
+        if x.is_finite() {
+            self.sum += x;
+            self.n += 1;
+        }
+    }
+
+    /// The mean, NaN when empty.
+    pub fn value(&self) -> f64 {
+        if self.n == 0 {
+            f64::NAN
+        } else {
+            self.sum / self.n as f64
+        }
+    }
+}
+
+/// Pointing and knowledge over the ticks at t ≥ `from_ns`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// First simulated instant counted, ns.
+    pub from_ns: u64,
+    /// Ticks counted.
+    pub ticks: u64,
+    /// Line-of-sight error, rad.
+    pub los_rad: Rms,
+    /// Largest line-of-sight error, rad (NaN when empty).
+    pub max_los_rad: f64,
+    /// 3-axis attitude error norm, rad.
+    pub attitude_3axis_rad: Rms,
+    /// Line-of-sight knowledge error (the two cross-boresight axes), rad.
+    pub los_knowledge_rad: Rms,
+}
+
+impl Window {
+    /// A window from `from_s` of simulated time on.
+    pub fn from_s(from_s: f64) -> Self {
+        Self {
+            from_ns: (from_s * 1e9).round() as u64,
+            ticks: 0,
+            los_rad: Rms::default(),
+            max_los_rad: f64::NAN,
+            attitude_3axis_rad: Rms::default(),
+            los_knowledge_rad: Rms::default(),
+        }
+    }
+
+    fn add(&mut self, t_ns: u64, m: &TickMetrics) {
+        if t_ns < self.from_ns {
+            return;
+        }
+        self.ticks += 1;
+        self.los_rad.add(m.los_err_rad);
+        self.max_los_rad = self.max_los_rad.max(m.los_err_rad);
+        self.attitude_3axis_rad.add(m.attitude_err_true_rad.norm());
+        self.los_knowledge_rad.add(m.knowledge_err_rad.y.hypot(m.knowledge_err_rad.z));
+    }
+}
+
+/// Counts of what the controller and the estimator reported.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Commands from a QP solved to full accuracy.
+    pub solved: u64,
+    /// … to reduced accuracy.
+    pub almost_solved: u64,
+    /// QP failures that fell back to LQR.
+    pub fallbacks: u64,
+    /// Ticks with no valid estimate yet.
+    pub no_estimate: u64,
+    /// Telescope samples the χ² gate rejected.
+    pub telescope_rejected: u64,
+    /// Star-tracker samples the gate rejected.
+    pub star_tracker_rejected: u64,
+    /// Telescope samples fused by the gate's lock-out recovery.
+    pub telescope_recovered: u64,
+    /// Star-tracker samples fused by the lock-out recovery.
+    pub star_tracker_recovered: u64,
+    /// Telescope samples that carried an injected outlier (truth).
+    pub telescope_outliers: u64,
+}
+
+/// Everything a run reports, accumulated tick by tick.
+pub struct RunStats {
+    q_target: UnitQuaternion<f64>,
+    target_n: Vector3<f64>,
+    period_s: f64,
+    prev_disturbance_b_nm: Option<Vector3<f64>>,
+    /// Ticks pushed.
+    pub ticks: u64,
+    /// Every tick.
+    pub whole: Window,
+    /// After the report's settling time ([`super::summary::SETTLE_S`]).
+    pub settled: Window,
+    /// After a campaign's warm-up (equal to `whole` for a plain run).
+    pub measured: Window,
+    /// Σ over ticks of the mean squared LOS error over the tick's plant steps, rad².
+    pub los_substep_sq_sum_rad2: f64,
+    /// Largest commanded torque component, N·m.
+    pub max_abs_torque_nm: f64,
+    /// Status and gate counts.
+    pub counts: Counts,
+    /// Solve time around the controller call, ns.
+    pub solve_ns: Histogram<u64>,
+    /// Interior-point iterations.
+    pub iterations: Histogram<u64>,
+    /// 15-state NEES.
+    pub nees: FiniteMean,
+    /// Attitude-block NEES.
+    pub nees_attitude: FiniteMean,
+    /// The determinism digest.
+    pub digest: Digester,
+    /// Latency histograms and deadline accounting.
+    pub latency: Latency,
+}
+
+impl RunStats {
+    /// Statistics of a run pointing at `q_target` / `target_n` with control
+    /// period `period_s`; `measured_from_s` starts the measured window;
+    /// `latency` receives the wall-clock timing.
+    pub fn new(
+        q_target: UnitQuaternion<f64>,
+        target_n: Vector3<f64>,
+        period_s: f64,
+        measured_from_s: f64,
+        latency: Latency,
+    ) -> Self {
+        Self {
+            q_target,
+            target_n,
+            period_s,
+            prev_disturbance_b_nm: None,
+            ticks: 0,
+            whole: Window::from_s(0.0),
+            settled: Window::from_s(super::summary::SETTLE_S),
+            measured: Window::from_s(measured_from_s),
+            los_substep_sq_sum_rad2: 0.0,
+            max_abs_torque_nm: 0.0,
+            counts: Counts::default(),
+            solve_ns: Histogram::new(3).expect("3 significant figures is valid"),
+            iterations: Histogram::new(3).expect("3 significant figures is valid"),
+            nees: FiniteMean::default(),
+            nees_attitude: FiniteMean::default(),
+            digest: Digester::default(),
+            latency,
+        }
+    }
+
+    /// Add one finished tick (in tick order); returns its metrics.
+    pub fn push(&mut self, r: &TickRecord) -> TickMetrics {
+        let m = tick_metrics(r, &self.q_target, &self.target_n, self.prev_disturbance_b_nm, self.period_s);
+        self.prev_disturbance_b_nm = Some(r.truth.disturbance_b_nm);
+        self.ticks += 1;
+        let t_ns = r.sample.t_ns;
+        for w in [&mut self.whole, &mut self.settled, &mut self.measured] {
+            w.add(t_ns, &m);
+        }
+        self.los_substep_sq_sum_rad2 += r.interval.los_err_sq_mean_rad2;
+        self.max_abs_torque_nm = r.command.torque_b_nm.iter().fold(self.max_abs_torque_nm, |a, v| a.max(v.abs()));
+        self.solve_ns.saturating_record(r.command.solve_ns.max(1));
+        self.iterations.saturating_record(u64::from(r.command.iterations));
+        let c = &mut self.counts;
+        match r.command.status {
+            status::SOLVED => c.solved += 1,
+            status::ALMOST_SOLVED => c.almost_solved += 1,
+            status::FAILED => c.fallbacks += 1,
+            status::NO_ESTIMATE => c.no_estimate += 1,
+            _ => {}
+        }
+        let bit = |b: u32| u64::from(r.estimate.rejected & b != 0);
+        c.telescope_rejected += bit(rejected::TELESCOPE);
+        c.star_tracker_rejected += bit(rejected::STAR_TRACKER);
+        c.telescope_recovered += bit(rejected::TELESCOPE_RECOVERED);
+        c.star_tracker_recovered += bit(rejected::STAR_TRACKER_RECOVERED);
+        c.telescope_outliers += u64::from(r.truth.telescope_outlier);
+        self.nees.add(m.nees);
+        self.nees_attitude.add(m.nees_attitude);
+        self.digest.push(&r.sample, &r.estimate, &r.command);
+        self.latency.record(r);
+        m
+    }
+
+    /// RMS line-of-sight error over every internal plant step, rad.
+    pub fn rms_los_substep_rad(&self) -> f64 {
+        (self.los_substep_sq_sum_rad2 / self.ticks.max(1) as f64).sqrt()
+    }
+}

@@ -54,7 +54,7 @@ fn default_run_is_ipc_and_reports_latency() {
         assert!(text.contains(want), "{want} missing from:\n{text}");
     }
     let s: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("summary.json")).unwrap()).unwrap();
-    assert_eq!(s["transport"], "iceoryx2");
+    assert_eq!(s["transport"], "ipc");
     let pids: Vec<u64> = ["scheduler", "estimator", "controller"].iter().map(|k| s["processes"][k].as_u64().unwrap()).collect();
     assert!(pids[0] != pids[1] && pids[1] != pids[2] && pids[0] != pids[2], "{pids:?}");
     for h in [

@@ -48,7 +48,7 @@ fn ipc_equals_inproc_for_every_scenario() {
         let b = run(&scn, &t);
         assert_no_leftovers(&prefix);
         assert_eq!(a.summary.digest, b.summary.digest, "{name}");
-        assert_eq!(b.summary.transport, "iceoryx2");
+        assert_eq!(b.summary.transport, "ipc");
         assert_ne!(b.summary.processes.estimator, b.summary.processes.scheduler);
         assert_ne!(b.summary.processes.controller, b.summary.processes.estimator);
         for (x, y) in a.metrics.iter().zip(&b.metrics) {

@@ -4,7 +4,8 @@ use super::CommandError;
 use crate::output::OutputDir;
 use crate::record::{LogHeader, LogWriter};
 use crate::run_report::{
-    FlightModelSummary, InertiaSummary, Latency, Processes, RunStats, RunSummary, TickMetrics, TrajectoryWriter,
+    controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, Processes, RunStats, RunSummary, TickMetrics,
+    TrajectoryWriter,
 };
 use crate::scenario::{load_scenario, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
@@ -198,7 +199,7 @@ fn budget_ns(scn: &Scenario, mode: Mode) -> u64 {
 /// Empty running statistics for a run of `scn` in `mode`.
 fn new_stats(scn: &Scenario, mode: Mode, measured_from_s: f64) -> RunStats {
     let latency = Latency::new(budget_ns(scn, mode), matches!(mode, Mode::Paced { .. }));
-    RunStats::new(scn.target.attitude(), scn.target.direction_n(), scn.clock.period_s, measured_from_s, latency)
+    RunStats::new(scn, measured_from_s, latency)
 }
 
 /// The summary of a run's statistics (status "failed" or "interrupted"
@@ -229,6 +230,8 @@ fn summarise_run(
         compute_delay_s: scn.timing.compute_delay_s,
     };
     summary.mpc.accept_almost_solved = scn.controller.accept_almost_solved;
+    summary.sensors = sensors_summary(scn).map_err(|e| CommandError::Usage(format!("scenario {:?}: {e}", scn.name)))?;
+    summary.controller_law = controller_law(scn);
     summary.mode = if matches!(mode, Mode::Paced { .. }) { "paced" } else { "lockstep" }.to_string();
     summary.processes = processes;
     summary.placement = placement;
@@ -240,22 +243,65 @@ fn summarise_run(
 }
 
 fn print_summary(s: &RunSummary) {
+    let transport = match s.transport.as_str() {
+        "ipc" => "ipc (iceoryx2 shared memory, one process per node)",
+        "inproc" => "inproc (threads in one process)",
+        other => other,
+    };
+    println!("{} — {} ticks, {}, {} mode, seed {} — {}", s.scenario, s.ticks, s.controller_law, s.mode, s.seed, s.status);
+    println!("  transport                 {transport}");
+    let t = &s.sensors.telescope;
+    let origin = match (t.aperture_mm, t.mag_v, t.rate_hz) {
+        (Some(d), Some(m), Some(r)) => format!("from the sensing budget: {d} mm aperture, m_V {m}, {r} Hz = 1/clock.period_s"),
+        _ => "set directly (telescope.noise.sigma_arcsec)".to_string(),
+    };
+    println!("  telescope σ per axis      {:.4}″, {origin}", t.sigma_per_axis_arcsec);
+    let g = &s.sensors.gyro;
     println!(
-        "{} — {} ticks, {} controller, {} transport, {} mode, seed {} — {}",
-        s.scenario, s.ticks, s.controller, s.transport, s.mode, s.seed, s.status
+        "  gyro                      {} preset: ARW {:.4} °/√h, RRW {:.3e} rad/s^1.5, initial bias [{:.3}, {:.3}, {:.3}] °/h",
+        g.preset,
+        g.arw_deg_per_rthr,
+        g.rrw_rad_per_s1p5,
+        g.initial_bias_deg_per_h[0],
+        g.initial_bias_deg_per_h[1],
+        g.initial_bias_deg_per_h[2]
     );
-    println!("  RMS LOS error             {:.4}″ (whole run)   {:.4}″ (after 60 s)", s.rms_los_arcsec, s.rms_los_settled_arcsec);
+    let p = &s.pointing;
+    println!(
+        "  RMS LOS error             {:.4}″ (whole run)   {:.4}″ (after {} s)",
+        s.rms_los_arcsec, s.rms_los_settled_arcsec, p.settled_after_s
+    );
+    println!(
+        "  settled LOS error         p95 {:.4}″  p99 {:.4}″  max {:.4}″  ({} ticks; whole-run max {:.4}″)",
+        p.p95_los_arcsec, p.p99_los_arcsec, p.max_los_arcsec, p.settled_ticks, p.max_los_whole_arcsec
+    );
+    match p.settling_time_s {
+        Some(t) => {
+            println!("  settling time             {t:.1} s (LOS below {}″ from then to the end)", p.settle_threshold_arcsec)
+        }
+        None => println!("  settling time             not settled: the last tick is at or above {}″", p.settle_threshold_arcsec),
+    }
     println!("  RMS LOS error, every step {:.4}″ (between ticks included)", s.rms_los_substep_arcsec);
     println!("  RMS 3-axis attitude error {:.4}″", s.rms_attitude_3axis_arcsec);
     println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
-    println!("  max |torque command|      {:.3e} N·m", s.max_abs_torque_nm);
+    println!("  max |torque command|      {:.3e} N·m   {} ticks at the actuator limit", s.max_abs_torque_nm, p.saturated_ticks);
     let m = &s.mpc;
+    if s.controller == "lqr" {
+        println!(
+            "  controller                LQR law every tick (no QP to solve): p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
+            m.solve_us.p50, m.solve_us.p99, m.solve_us.max
+        );
+    } else {
+        println!(
+            "  controller                QP solved {}  almost solved {}  failed → LQR fallback {}  solve p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
+            m.solved, m.almost_solved, m.fallbacks, m.solve_us.p50, m.solve_us.p99, m.solve_us.max
+        );
+    }
+    if m.no_estimate > 0 {
+        println!("  no valid estimate         {} ticks (zero torque until the filter had one)", m.no_estimate);
+    }
     println!(
-        "  controller                solved {}  almost {}  fallbacks {}  solve p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
-        m.solved, m.almost_solved, m.fallbacks, m.solve_us.p50, m.solve_us.p99, m.solve_us.max
-    );
-    println!(
-        "  estimator NEES mean       {:.2} (15 states)  {:.2} (attitude, 3)",
+        "  estimator NEES mean       {:.2} (15 states)  {:.2} (attitude, 3) — consistent: ≈ 15 and ≈ 3; far above: overconfident",
         s.estimator.nees_mean, s.estimator.nees_attitude_mean
     );
     let e = &s.estimator;
@@ -283,12 +329,18 @@ fn print_summary(s: &RunSummary) {
     }
     let d = &s.deadline;
     if d.budget_ns > 0 {
-        println!(
-            "  deadline                  budget {:.1} µs  misses {}  worst overrun {:.1} µs",
-            d.budget_ns as f64 / 1e3,
-            d.misses,
-            d.worst_overrun_ns as f64 / 1e3
-        );
+        println!("  deadline                  budget {:.1} µs  misses {}", d.budget_ns as f64 / 1e3, d.misses);
+        if d.misses > 0 {
+            let listed: Vec<String> = d.missed_ticks_first.iter().map(u64::to_string).collect();
+            let more = if d.misses as usize > listed.len() { ", …" } else { "" };
+            println!(
+                "    missed ticks            {}{more}  ({} arrived late, worst {:.1} µs past the deadline; {} never arrived)",
+                listed.join(", "),
+                d.late_arrivals,
+                d.worst_overrun_ns as f64 / 1e3,
+                d.never_arrived
+            );
+        }
     } else {
         println!("  deadline                  none (lockstep waits for every command)");
     }

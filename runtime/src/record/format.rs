@@ -20,7 +20,7 @@ pub struct LogHeader {
     pub scenario_toml: String,
     /// The scenario seed (every random stream derives from it).
     pub seed: u64,
-    /// "iceoryx2" or "inproc".
+    /// "ipc" or "inproc" (the CLI names; "iceoryx2" in logs before 2026-12-16).
     pub transport: String,
     /// "lockstep" or "paced".
     pub mode: String,

@@ -42,7 +42,14 @@ pub struct DeadlineSummary {
     pub late_arrivals: u64,
     /// Worst lateness past the deadline of a command that arrived late, ns (0 if none).
     pub worst_overrun_ns: u64,
+    /// Missed commands that never arrived (misses − late_arrivals).
+    pub never_arrived: u64,
+    /// The first [`MISSED_TICKS_LISTED`] ticks whose command missed its deadline.
+    pub missed_ticks_first: Vec<u64>,
 }
+
+/// How many missed ticks the summary lists by number.
+pub const MISSED_TICKS_LISTED: usize = 20;
 
 /// Names of the histograms, in report order.
 pub const HISTOGRAMS: [&str; 9] = [
@@ -81,7 +88,14 @@ impl Latency {
     pub fn new(budget_ns: u64, paced: bool) -> Self {
         Self {
             histograms: HISTOGRAMS.iter().map(|n| (*n, new_hist())).collect(),
-            deadline: DeadlineSummary { budget_ns, misses: 0, late_arrivals: 0, worst_overrun_ns: 0 },
+            deadline: DeadlineSummary {
+                budget_ns,
+                misses: 0,
+                late_arrivals: 0,
+                worst_overrun_ns: 0,
+                never_arrived: 0,
+                missed_ticks_first: Vec::new(),
+            },
             paced,
         }
     }
@@ -104,7 +118,11 @@ impl Latency {
         }
         if t.missed {
             self.deadline.misses += 1;
+            if self.deadline.missed_ticks_first.len() < MISSED_TICKS_LISTED {
+                self.deadline.missed_ticks_first.push(s.tick);
+            }
             let late_ns = t.late_command_received_mono_ns;
+            self.deadline.never_arrived += u64::from(late_ns == 0);
             if late_ns > 0 {
                 // The command came after its deadline: its lateness and its loop time count.
                 self.deadline.late_arrivals += 1;

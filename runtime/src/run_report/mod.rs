@@ -4,13 +4,18 @@
 mod digest;
 mod latency;
 mod metrics;
+mod resolved;
 mod stats;
 mod summary;
 mod trajectory;
 
 pub use digest::{digest_log, Digester};
-pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS};
+pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
 pub use metrics::{tick_metrics, TickMetrics};
+pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
-pub use summary::{FlightModelSummary, InertiaSummary, MpcSummary, Processes, Rejected, RunSummary, SolveTimes, SETTLE_S};
+pub use summary::{
+    FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
+    SensorsSummary, SolveTimes, TelescopeSummary,
+};
 pub use trajectory::{PointingTrace, TrajectoryRow, TrajectoryWriter};

@@ -6,8 +6,10 @@
 use super::digest::Digester;
 use super::latency::Latency;
 use super::metrics::{tick_metrics, TickMetrics};
+use crate::scenario::Scenario;
 use crate::scheduler::TickRecord;
 use finepoint_msgs::{rejected, status};
+use finepoint_plant::constants::ARCSEC_RAD;
 use hdrhistogram::Histogram;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -126,20 +128,49 @@ pub struct Counts {
     pub telescope_outliers: u64,
 }
 
+/// When the line-of-sight error last came below a threshold to stay.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settling {
+    /// The threshold, rad.
+    pub threshold_rad: f64,
+    /// Since when (simulated ns) every tick has been below it; None while
+    /// the latest tick is at or above it.
+    pub below_since_ns: Option<u64>,
+}
+
+impl Settling {
+    fn add(&mut self, t_ns: u64, los_rad: f64) {
+        // A NaN error is not "below": it unsettles like a large one.
+        let below = los_rad < self.threshold_rad;
+        if !below {
+            self.below_since_ns = None;
+        } else if self.below_since_ns.is_none() {
+            self.below_since_ns = Some(t_ns);
+        }
+    }
+}
+
 /// Everything a run reports, accumulated tick by tick.
 pub struct RunStats {
     q_target: UnitQuaternion<f64>,
     target_n: Vector3<f64>,
     period_s: f64,
+    actuator_limit_nm: f64,
     prev_disturbance_b_nm: Option<Vector3<f64>>,
     /// Ticks pushed.
     pub ticks: u64,
     /// Every tick.
     pub whole: Window,
-    /// After the report's settling time ([`super::summary::SETTLE_S`]).
+    /// After `[report] settled_after_s`.
     pub settled: Window,
     /// After a campaign's warm-up (equal to `whole` for a plain run).
     pub measured: Window,
+    /// Line-of-sight error in the settled window, micro-arcseconds (percentiles).
+    pub los_settled_uas: Histogram<u64>,
+    /// Settling time against `[report] settle_threshold_arcsec`.
+    pub settling: Settling,
+    /// Ticks whose applied torque reached the actuator limit on some axis.
+    pub saturated_ticks: u64,
     /// Σ over ticks of the mean squared LOS error over the tick's plant steps, rad².
     pub los_substep_sq_sum_rad2: f64,
     /// Largest commanded torque component, N·m.
@@ -161,25 +192,23 @@ pub struct RunStats {
 }
 
 impl RunStats {
-    /// Statistics of a run pointing at `q_target` / `target_n` with control
-    /// period `period_s`; `measured_from_s` starts the measured window;
+    /// Statistics of a run of `scn` (its target, period, actuator limit and
+    /// `[report]` settings); `measured_from_s` starts the measured window;
     /// `latency` receives the wall-clock timing.
-    pub fn new(
-        q_target: UnitQuaternion<f64>,
-        target_n: Vector3<f64>,
-        period_s: f64,
-        measured_from_s: f64,
-        latency: Latency,
-    ) -> Self {
+    pub fn new(scn: &Scenario, measured_from_s: f64, latency: Latency) -> Self {
         Self {
-            q_target,
-            target_n,
-            period_s,
+            q_target: scn.target.attitude(),
+            target_n: scn.target.direction_n(),
+            period_s: scn.clock.period_s,
+            actuator_limit_nm: scn.actuator.torque_limit_nm,
             prev_disturbance_b_nm: None,
             ticks: 0,
             whole: Window::from_s(0.0),
-            settled: Window::from_s(super::summary::SETTLE_S),
+            settled: Window::from_s(scn.report.settled_after_s),
             measured: Window::from_s(measured_from_s),
+            los_settled_uas: Histogram::new(3).expect("3 significant figures is valid"),
+            settling: Settling { threshold_rad: scn.report.settle_threshold_arcsec * ARCSEC_RAD, below_since_ns: None },
+            saturated_ticks: 0,
             los_substep_sq_sum_rad2: 0.0,
             max_abs_torque_nm: 0.0,
             counts: Counts::default(),
@@ -201,10 +230,16 @@ impl RunStats {
         for w in [&mut self.whole, &mut self.settled, &mut self.measured] {
             w.add(t_ns, &m);
         }
+        if t_ns >= self.settled.from_ns && m.los_err_rad.is_finite() {
+            self.los_settled_uas.record((m.los_err_rad / ARCSEC_RAD * 1e6).round() as u64).ok();
+        }
+        self.settling.add(t_ns, m.los_err_rad);
+        let limit = self.actuator_limit_nm * (1.0 - 1e-9);
+        self.saturated_ticks += u64::from(r.applied_b_nm.iter().any(|u| u.abs() >= limit));
         self.los_substep_sq_sum_rad2 += r.interval.los_err_sq_mean_rad2;
         self.max_abs_torque_nm = r.command.torque_b_nm.iter().fold(self.max_abs_torque_nm, |a, v| a.max(v.abs()));
-        self.solve_ns.saturating_record(r.command.solve_ns.max(1));
-        self.iterations.saturating_record(u64::from(r.command.iterations));
+        self.solve_ns.record(r.command.solve_ns.max(1)).ok();
+        self.iterations.record(u64::from(r.command.iterations)).ok();
         let c = &mut self.counts;
         match r.command.status {
             status::SOLVED => c.solved += 1,
@@ -224,6 +259,15 @@ impl RunStats {
         self.digest.push(&r.sample, &r.estimate, &r.command);
         self.latency.record(r);
         m
+    }
+
+    /// The q-quantile of the settled window's LOS error, arcsec (NaN when empty).
+    pub fn los_settled_quantile_arcsec(&self, q: f64) -> f64 {
+        if self.los_settled_uas.is_empty() {
+            f64::NAN
+        } else {
+            self.los_settled_uas.value_at_quantile(q) as f64 * 1e-6
+        }
     }
 
     /// RMS line-of-sight error over every internal plant step, rad.

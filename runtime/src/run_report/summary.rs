@@ -106,7 +106,7 @@ pub struct RunSummary {
     pub controller: String,
     /// RMS line-of-sight error, whole run, arcsec.
     pub rms_los_arcsec: f64,
-    /// RMS line-of-sight error after the first 60 s, arcsec.
+    /// RMS line-of-sight error after `[report] settled_after_s` (default 60 s), arcsec.
     pub rms_los_settled_arcsec: f64,
     /// RMS line-of-sight error over every internal plant step (motion
     /// between ticks included), whole run, arcsec.
@@ -115,6 +115,12 @@ pub struct RunSummary {
     pub rms_attitude_3axis_arcsec: f64,
     /// Largest commanded torque component, N·m.
     pub max_abs_torque_nm: f64,
+    /// The pointing a user judges: settled percentiles, maximum, settling time.
+    pub pointing: PointingSummary,
+    /// What the sensors actually were (resolved from presets and budgets).
+    pub sensors: SensorsSummary,
+    /// The control law in words ("MPC (clarabel QP, horizon 20)", "LQR (no QP)").
+    pub controller_law: String,
     /// The true spacecraft the plant simulated.
     pub plant: InertiaSummary,
     /// What the estimator and controller were built from.
@@ -137,6 +143,71 @@ pub struct RunSummary {
     pub deadline: super::DeadlineSummary,
 }
 
+/// The pointing over the settled window, and how the loop got there.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct PointingSummary {
+    /// Where the settled window starts, s (`[report] settled_after_s`).
+    pub settled_after_s: f64,
+    /// Ticks in the settled window.
+    pub settled_ticks: u64,
+    /// RMS line-of-sight error in the settled window, arcsec.
+    pub rms_los_arcsec: f64,
+    /// 95th percentile of the LOS error in the settled window, arcsec (3 significant figures).
+    pub p95_los_arcsec: f64,
+    /// 99th percentile, arcsec (3 significant figures).
+    pub p99_los_arcsec: f64,
+    /// Largest LOS error in the settled window, arcsec (exact).
+    pub max_los_arcsec: f64,
+    /// Largest LOS error over the whole run, arcsec.
+    pub max_los_whole_arcsec: f64,
+    /// The settling threshold, arcsec (`[report] settle_threshold_arcsec`).
+    pub settle_threshold_arcsec: f64,
+    /// First instant after which the LOS error stays below the threshold to
+    /// the end, s; null when the last tick is still at or above it.
+    pub settling_time_s: Option<f64>,
+    /// Ticks whose applied torque sat at the actuator limit on some axis.
+    pub saturated_ticks: u64,
+}
+
+/// The telescope's noise as the run used it.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct TelescopeSummary {
+    /// Per-axis 1σ the plant sampled with, arcsec.
+    pub sigma_per_axis_arcsec: f64,
+    /// "direct" (`noise.sigma_arcsec`) or "budget" (photon + detector budget).
+    pub sigma_origin: String,
+    /// Budget only: aperture, mm.
+    pub aperture_mm: Option<f64>,
+    /// Budget only: guide-star V magnitude.
+    pub mag_v: Option<f64>,
+    /// Budget only: sample rate = 1 / clock.period_s, Hz (the exposure is its inverse).
+    pub rate_hz: Option<f64>,
+    /// Half-angle of the field of view, degrees.
+    pub fov_half_angle_deg: f64,
+}
+
+/// The gyro as the run used it.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct GyroSummary {
+    /// "navigation" or "mems" (then each value below may be overridden).
+    pub preset: String,
+    /// Angle random walk σ_v, °/√h.
+    pub arw_deg_per_rthr: f64,
+    /// Rate random walk σ_u, rad/s^1.5.
+    pub rrw_rad_per_s1p5: f64,
+    /// Initial bias per axis, °/h.
+    pub initial_bias_deg_per_h: [f64; 3],
+}
+
+/// The sensors as resolved.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct SensorsSummary {
+    /// Telescope guide-star sensor.
+    pub telescope: TelescopeSummary,
+    /// Gyro.
+    pub gyro: GyroSummary,
+}
+
 /// Process ids by node.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq, Eq, Default)]
 pub struct Processes {
@@ -147,9 +218,6 @@ pub struct Processes {
     /// The controller.
     pub controller: u32,
 }
-
-/// Settling time excluded from the "settled" figures, s.
-pub const SETTLE_S: f64 = 60.0;
 
 impl RunSummary {
     /// Summarise a run from its running statistics.
@@ -171,6 +239,20 @@ impl RunSummary {
             rms_los_substep_arcsec: arcsec(stats.rms_los_substep_rad()),
             rms_attitude_3axis_arcsec: arcsec(stats.whole.attitude_3axis_rad.value_or(0.0)),
             max_abs_torque_nm: stats.max_abs_torque_nm,
+            pointing: PointingSummary {
+                settled_after_s: stats.settled.from_ns as f64 / 1e9,
+                settled_ticks: stats.settled.ticks,
+                rms_los_arcsec: arcsec(stats.settled.los_rad.value_or(f64::NAN)),
+                p95_los_arcsec: stats.los_settled_quantile_arcsec(0.95),
+                p99_los_arcsec: stats.los_settled_quantile_arcsec(0.99),
+                max_los_arcsec: arcsec(stats.settled.max_los_rad),
+                max_los_whole_arcsec: arcsec(stats.whole.max_los_rad),
+                settle_threshold_arcsec: arcsec(stats.settling.threshold_rad),
+                settling_time_s: stats.settling.below_since_ns.map(|t| t as f64 / 1e9),
+                saturated_ticks: stats.saturated_ticks,
+            },
+            sensors: SensorsSummary::default(),
+            controller_law: String::new(),
             plant: InertiaSummary::default(),
             flight_model: FlightModelSummary::default(),
             mpc: MpcSummary {

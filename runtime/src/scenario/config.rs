@@ -1,6 +1,7 @@
 //! The scenario's typed structure.
 
 use super::flight_model::FlightModelConfig;
+use super::report::ReportConfig;
 use super::timing::TimingConfig;
 use super::true_spacecraft::TrueSpacecraftConfig;
 use finepoint_controller::ControllerConfig;
@@ -75,6 +76,9 @@ pub struct Scenario {
     /// Deadlines, computational delay and test knobs of the real-time runtime.
     #[serde(default)]
     pub timing: TimingConfig,
+    /// How the summary judges the pointing (settled window, settling threshold).
+    #[serde(default, skip_serializing_if = "ReportConfig::is_default")]
+    pub report: ReportConfig,
 }
 
 fn default_seed() -> u64 {
@@ -259,6 +263,7 @@ impl Scenario {
         self.controller.validate().map_err(|e| e.under("controller"))?;
         self.flight_model.validate().map_err(|e| e.under("flight_model"))?;
         self.timing.validate(&self.clock).map_err(|e| e.under("timing"))?;
+        self.report.validate().map_err(|e| e.under("report"))?;
         Ok(())
     }
 }

@@ -7,11 +7,13 @@
 mod config;
 mod flight_model;
 mod load;
+mod report;
 mod timing;
 mod true_spacecraft;
 
 pub use config::{ClockConfig, InitialConfig, OrbitConfig, Scenario, TargetConfig};
 pub use flight_model::{streams as flight_model_streams, FlightModel, FlightModelConfig, SensorMountings};
 pub use load::{load_scenario, parse_scenario, ScenarioError};
+pub use report::ReportConfig;
 pub use timing::{check_tick_count, ApplyCommand, TimingConfig, MAX_TICKS};
 pub use true_spacecraft::TrueSpacecraftConfig;

@@ -28,11 +28,11 @@ pub enum Transport {
 }
 
 impl Transport {
-    /// The name written to summary.json.
+    /// The name written to summary.json: the CLI's own (`--transport`).
     pub fn name(&self) -> &'static str {
         match self {
             Transport::Inproc => "inproc",
-            Transport::Ipc(_) => "iceoryx2",
+            Transport::Ipc(_) => "ipc",
         }
     }
 }

@@ -29,6 +29,12 @@ pub struct Scenario {
     /// Seed of every random stream of the run.
     #[serde(default = "default_seed")]
     pub seed: u64,
+    /// The `--set section.key=value` overrides this scenario was resolved
+    /// with, in order (written by finepoint when it applies them, so the log
+    /// header and the resolved text say what was changed; the values are
+    /// already in the other keys).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub overrides: Vec<String>,
     /// Clock: duration, control period, plant step.
     #[serde(default)]
     pub clock: ClockConfig,
@@ -210,7 +216,27 @@ impl Default for ActuatorConfig {
     }
 }
 
+/// An orbit-elements error (SI keys) named by the key the file has.
+fn orbit_error(e: ConfigError, o: &OrbitConfig) -> ConfigError {
+    if e.key != "semi_major_axis_m" {
+        return e.under("orbit");
+    }
+    let a = o.semi_major_axis_km;
+    let r_earth_km = finepoint_plant::constants::R_EARTH_M / 1e3;
+    let hint = if a < r_earth_km {
+        format!("; {a} km is inside the Earth: if it is an altitude, write {:.1} (Earth radius {r_earth_km} km + {a} km)", r_earth_km + a)
+    } else {
+        String::new()
+    };
+    ConfigError::new("orbit.semi_major_axis_km", a, format!("{}{hint}", e.allowed))
+}
+
 impl Scenario {
+    /// The `--set` overrides the scenario was resolved with (`controller.horizon=50`), in order.
+    pub fn overrides(&self) -> &[String] {
+        &self.overrides
+    }
+
     /// Number of ticks in the run.
     pub fn ticks(&self) -> u64 {
         (self.clock.duration_s / self.clock.period_s).round() as u64
@@ -238,7 +264,7 @@ impl Scenario {
         self.epoch()?;
         let o = &self.orbit;
         positive("orbit.semi_major_axis_km", o.semi_major_axis_km)?;
-        o.elements().validate().map_err(|e| e.under("orbit"))?;
+        o.elements().validate().map_err(|e| orbit_error(e, o))?;
         in_range("target.ra_deg", self.target.ra_deg, -360.0, 360.0)?;
         in_range("target.dec_deg", self.target.dec_deg, -90.0, 90.0)?;
         in_range("target.roll_deg", self.target.roll_deg, -360.0, 360.0)?;

@@ -1,0 +1,316 @@
+//! The scenario reference: every key with its unit and a one-line doc, the
+//! section → type map, and `finepoint scenario --defaults` (keys and default
+//! values come from serialising the types; a test keeps this table and the
+//! types in step, key for key).
+
+use super::Scenario;
+
+/// Whether a key must be written, has a default, or may be absent.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Presence {
+    /// Must be in every scenario; the value is the example `--defaults` prints.
+    Required(&'static str),
+    /// Has a default (what `--defaults` prints).
+    Default,
+    /// May be absent (then as the doc says); the value is an example.
+    Optional(&'static str),
+    /// Only in another variant of its table; the value is that whole table,
+    /// as a TOML value.
+    Variant(&'static str),
+}
+
+/// One scenario key.
+#[derive(Debug, Clone, Copy)]
+pub struct KeyDoc {
+    /// Dotted key, `clock.period_s`.
+    pub key: &'static str,
+    /// Unit ("" for none).
+    pub unit: &'static str,
+    /// One line on what it is.
+    pub doc: &'static str,
+    /// Required, defaulted or optional.
+    pub presence: Presence,
+}
+
+const fn k(key: &'static str, unit: &'static str, doc: &'static str) -> KeyDoc {
+    KeyDoc { key, unit, doc, presence: Presence::Default }
+}
+
+const fn req(key: &'static str, unit: &'static str, doc: &'static str, example: &'static str) -> KeyDoc {
+    KeyDoc { key, unit, doc, presence: Presence::Required(example) }
+}
+
+const fn opt(key: &'static str, unit: &'static str, doc: &'static str, example: &'static str) -> KeyDoc {
+    KeyDoc { key, unit, doc, presence: Presence::Optional(example) }
+}
+
+const BUDGET_NOISE: &str = "{ kind = \"budget\", aperture_mm = 85.0, mag_v = 11.0 }";
+
+/// Every key a scenario file may hold, in the order `--defaults` prints them.
+pub const KEYS: &[KeyDoc] = &[
+    req("name", "", "short name, used in reports and as the default output directory", "\"my-scenario\""),
+    k("description", "", "one line on what the scenario is for"),
+    k("seed", "", "seed of every random stream of the run (noise, outliers)"),
+    k("overrides", "", "the `--set` overrides the scenario was resolved with (written by finepoint; recorded, not applied again)"),
+    req("epoch", "UTC", "start epoch, YYYY-MM-DDTHH:MM:SSZ (sets the Sun and the atmosphere)", "\"2020-05-01T01:00:00Z\""),
+    k("clock.duration_s", "s", "run length"),
+    k("clock.period_s", "s", "control period (one tick); the telescope's sample rate is 1/period"),
+    k("clock.plant_step_s", "s", "plant integration step; must divide the period"),
+    req("orbit.semi_major_axis_km", "km", "semi-major axis (Earth radius 6378.136 km + altitude)", "6795.0"),
+    k("orbit.eccentricity", "", "eccentricity"),
+    req("orbit.inclination_deg", "°", "inclination", "51.6"),
+    k("orbit.raan_deg", "°", "right ascension of the ascending node"),
+    k("orbit.arg_perigee_deg", "°", "argument of perigee"),
+    k("orbit.mean_anomaly_deg", "°", "mean anomaly at the epoch"),
+    k("target.ra_deg", "°", "right ascension of the target (the guide star); the boresight +x points at it"),
+    k("target.dec_deg", "°", "declination of the target"),
+    k("target.roll_deg", "°", "roll about the boresight"),
+    k("initial.attitude_error_arcsec", "″", "initial attitude error, rotation vector in the body frame, per axis"),
+    k("initial.rate_arcsec_s", "″/s", "initial body rate, per axis"),
+    k("spacecraft.size_m", "m", "box edge lengths along body x, y, z"),
+    k("spacecraft.mass_kg", "kg", "mass"),
+    opt("spacecraft.inertia_diag_kg_m2", "kg·m²", "principal moments (absent: the uniform box of size_m and mass_kg)", "[0.042, 0.083, 0.108]"),
+    k("spacecraft.cg_offset_m", "m", "centre of mass relative to the geometric centre, body frame (makes drag and solar torques)"),
+    k("spacecraft.specular", "", "specular reflectance fraction (the three fractions sum to 1)"),
+    k("spacecraft.diffuse", "", "diffuse reflectance fraction"),
+    k("spacecraft.absorbed", "", "absorbed fraction"),
+    k("spacecraft.drag_coefficient", "", "drag coefficient Cd"),
+    opt("true_spacecraft.inertia_kg_m2", "kg·m²", "true inertia the plant simulates, row by row (absent: [spacecraft]'s)", "[[0.05, 0.0, 0.0], [0.0, 0.08, 0.0], [0.0, 0.0, 0.1]]"),
+    opt("true_spacecraft.cg_offset_m", "m", "true centre of mass (absent: [spacecraft] cg_offset_m)", "[0.01, 0.0, 0.0]"),
+    k("actuator.torque_limit_nm", "N·m", "per-axis torque the actuator can apply (the plant clips to it); the controller's limit is flight_model.torque_limit_nm, which defaults to this"),
+    k("gyro.preset", "", "gyro grade: \"navigation\" or \"mems\" (sets the three values below unless given)"),
+    opt("gyro.arw_deg_per_rthr", "°/√h", "angle random walk σ_v (absent: the preset's, 0.0035 navigation / 0.15 mems)", "0.0035"),
+    opt("gyro.rrw_rad_per_s1p5", "rad/s^1.5", "rate random walk σ_u (absent: the preset's)", "3.16e-10"),
+    opt("gyro.initial_bias_deg_per_h", "°/h", "initial bias per axis (absent: 0.1 navigation / 2 mems)", "[0.1, 0.1, 0.1]"),
+    k("star_tracker.cross_sigma_arcsec", "″", "1σ noise about each axis across the boresight"),
+    k("star_tracker.roll_sigma_arcsec", "″", "1σ noise about the boresight (roll)"),
+    k("star_tracker.boresight_b", "", "boresight direction, body frame (normalised)"),
+    k("telescope.fov_half_angle_deg", "°", "field of view half-angle; a star outside gives an invalid sample"),
+    k("telescope.noise.kind", "", "\"direct\" (sigma_arcsec) or \"budget\" (aperture_mm and mag_v through [sensing_budget] at 1/clock.period_s)"),
+    k("telescope.noise.sigma_arcsec", "″", "kind = \"direct\": per-axis 1σ line-of-sight noise"),
+    KeyDoc { key: "telescope.noise.aperture_mm", unit: "mm", doc: "kind = \"budget\": aperture diameter", presence: Presence::Variant(BUDGET_NOISE) },
+    KeyDoc { key: "telescope.noise.mag_v", unit: "mag", doc: "kind = \"budget\": guide-star V magnitude", presence: Presence::Variant(BUDGET_NOISE) },
+    k("telescope.outlier_probability", "", "probability that a sample is an outlier"),
+    k("telescope.outlier_arcsec", "″", "displacement of an outlier"),
+    k("sensing_budget.wavelength_nm", "nm", "central wavelength λ (nanometres)"),
+    k("sensing_budget.bandwidth_angstrom", "Å", "passband"),
+    k("sensing_budget.zero_point_ph_s_cm2_a", "photons/(s·cm²·Å)", "Johnson V zero-magnitude photon flux"),
+    k("sensing_budget.throughput", "", "throughput × quantum efficiency"),
+    k("sensing_budget.read_noise_e", "e⁻/pixel", "read noise"),
+    k("sensing_budget.dark_current_e_s", "e⁻/(s·pixel)", "dark current"),
+    k("sensing_budget.pixels_per_star", "pixels", "pixels per star image"),
+    k("estimator.rate_noise_rad_s_per_rts", "rad/s/√s", "white angular-acceleration noise on the rate state"),
+    k("estimator.torque_noise_nm_per_rts", "N·m/√s", "random-walk density of the torque state"),
+    k("estimator.torque_rate_noise_nm_s_per_rts", "N·m/s/√s", "random-walk density of the torque rate"),
+    k("estimator.initial_bias_sigma_deg_h", "°/h", "initial 1σ of the gyro bias (raise to ≈4 for the mems gyro)"),
+    k("estimator.initial_torque_sigma_nm", "N·m", "initial 1σ of the external torque"),
+    k("estimator.initial_torque_rate_sigma_nm_s", "N·m/s", "initial 1σ of the torque rate"),
+    k("estimator.propagation_substeps", "", "RK4 sub-steps of the state propagation per period"),
+    k("estimator.telescope_gate_probability", "", "χ² gate: probability that a good telescope sample passes, (0, 1]; 1 never rejects"),
+    k("estimator.star_tracker_gate_probability", "", "χ² gate: probability that a good star-tracker sample passes, (0, 1]"),
+    k("estimator.torque_model_uncertainty_pct", "%", "1σ relative error of the modelled acceleration of the commanded torque"),
+    k("estimator.gate_recovery_after", "samples", "after this many rejections in a row a sensor's next sample is fused anyway (0 never)"),
+    k("controller.kind", "", "\"mpc\" (QP on clarabel) or \"lqr\" (infinite-horizon LQR, no QP; horizon, solver and max_iterations then unused)"),
+    k("controller.horizon", "ticks", "MPC prediction horizon N, 10–100"),
+    k("controller.attitude_ref_arcsec", "″", "Bryson reference of the attitude error: Q_θ = 1/θ_ref²"),
+    k("controller.rate_ref_arcsec_s", "″/s", "Bryson reference of the rate: Q_ω = 1/ω_ref²"),
+    k("controller.torque_ref_nm", "N·m", "Bryson reference of the torque: R = 1/u_ref²"),
+    k("controller.solver", "", "MPC solver preset: \"accurate\", \"fast\" or \"tight\""),
+    k("controller.max_iterations", "", "MPC solver iteration cap"),
+    k("controller.accept_almost_solved", "", "apply a QP clarabel calls AlmostSolved (false: use the LQR law, count a fallback)"),
+    opt("flight_model.inertia_kg_m2", "kg·m²", "inertia the flight software believes, row by row (absent: [spacecraft]'s)", "[[0.042, 0.0, 0.0], [0.0, 0.083, 0.0], [0.0, 0.0, 0.108]]"),
+    opt("flight_model.torque_limit_nm", "N·m", "per-axis torque limit the controller plans with (absent: actuator.torque_limit_nm)", "0.002"),
+    k("flight_model.inertia_error_pct", "%", "1σ error of each believed principal moment"),
+    k("flight_model.inertia_error_deg", "°", "1σ rotation of the believed principal frame, per axis"),
+    k("flight_model.star_tracker_misalignment_arcsec", "″", "the star tracker's mounting error, unknown to the filter"),
+    k("flight_model.telescope_misalignment_arcsec", "″", "the telescope's mounting error, unknown to the filter"),
+    k("timing.deadline_fraction", "", "paced mode: the command is due this fraction of the period after release"),
+    k("timing.compute_delay_s", "s", "simulated computational delay: a command takes effect this long after its tick"),
+    k("timing.apply_command", "", "\"after_delay\" or \"at_arrival\" (paced: at the command's measured arrival)"),
+    k("timing.controller_delay_s", "s", "test knob: wall-clock delay the controller adds"),
+    k("timing.controller_delay_every", "ticks", "apply controller_delay_s only on ticks divisible by this"),
+    opt("timing.controller_exit_at_tick", "tick", "test knob: the controller process exits at this tick (ipc only)", "100"),
+    opt("timing.controller_nan_at_tick", "tick", "test knob: the command of this tick carries a NaN torque", "100"),
+    k("timing.peer_timeout_s", "s", "wall-clock time a peer may stay silent before the run fails"),
+    k("timing.max_consecutive_misses", "ticks", "paced mode: the run fails after this many deadline misses in a row"),
+];
+
+/// Each scenario section and the Rust type whose doc comments document it
+/// (the README's table is checked against this list).
+pub const SECTIONS: &[(&str, &str)] = &[
+    ("clock", "finepoint_runtime::scenario::ClockConfig"),
+    ("orbit", "finepoint_runtime::scenario::OrbitConfig"),
+    ("target", "finepoint_runtime::scenario::TargetConfig"),
+    ("initial", "finepoint_runtime::scenario::InitialConfig"),
+    ("spacecraft", "finepoint_plant::spacecraft::SpacecraftConfig"),
+    ("true_spacecraft", "finepoint_runtime::scenario::TrueSpacecraftConfig"),
+    ("actuator", "finepoint_runtime::scenario::ActuatorConfig"),
+    ("gyro", "finepoint_sensors::gyro::GyroConfig"),
+    ("star_tracker", "finepoint_sensors::star_tracker::StarTrackerConfig"),
+    ("telescope", "finepoint_sensors::telescope::TelescopeConfig"),
+    ("sensing_budget", "finepoint_sensors::budget::SensingBudget"),
+    ("estimator", "finepoint_estimator::MekfConfig"),
+    ("controller", "finepoint_controller::ControllerConfig"),
+    ("flight_model", "finepoint_runtime::scenario::FlightModelConfig"),
+    ("timing", "finepoint_runtime::scenario::TimingConfig"),
+];
+
+/// The documentation of `key` (dotted; an array index `[i]` is ignored).
+pub fn key_doc(key: &str) -> Option<&'static KeyDoc> {
+    let base = key.split('[').next().unwrap_or(key);
+    KEYS.iter().find(|d| d.key == base)
+}
+
+/// The unit of `key`, if it has one.
+pub fn unit_of(key: &str) -> Option<&'static str> {
+    key_doc(key).map(|d| d.unit).filter(|u| !u.is_empty() && *u != "UTC")
+}
+
+/// The scenario `--defaults` describes: the required keys at their examples,
+/// everything else at its default.
+pub fn default_scenario() -> Scenario {
+    let text: String = KEYS
+        .iter()
+        .filter_map(|d| match d.presence {
+            Presence::Required(v) => Some(format!("{} = {v}\n", d.key)),
+            _ => None,
+        })
+        .collect();
+    toml::from_str(&text).expect("the required keys' examples make a scenario")
+}
+
+/// A complete scenario TOML: every key with its value in `scn` (absent
+/// optional keys and other variants commented out with an example), its
+/// unit and a one-line doc.
+pub fn annotated_toml(scn: &Scenario, heading: &str) -> String {
+    let value = toml::Table::try_from(scn).expect("a scenario serialises");
+    let mut out = String::new();
+    for line in heading.lines() {
+        out.push_str(&format!("# {line}\n"));
+    }
+    let mut section = "";
+    for d in KEYS {
+        let (sec, name) = d.key.split_once('.').unwrap_or(("", d.key));
+        // Keys of a table inside a section (telescope.noise) are written as
+        // one inline table, documented key by key above it.
+        let (sec, name, inner) = match name.split_once('.') {
+            Some((t, rest)) => (sec, t, Some(rest)),
+            None => (sec, name, None),
+        };
+        if sec != section {
+            out.push_str(&format!("\n[{sec}]\n"));
+            section = sec;
+        }
+        let table = if sec.is_empty() { Some(&value) } else { value.get(sec).and_then(|v| v.as_table()) };
+        let current = table.and_then(|t| t.get(name));
+        let unit = if d.unit.is_empty() { String::new() } else { format!(" [{}]", d.unit) };
+        let label = match inner {
+            Some(i) => format!("{name}.{i}"),
+            None => name.to_string(),
+        };
+        let written = match (inner, current) {
+            (None, Some(v)) => Some(v.clone()),
+            (Some(i), Some(v)) => v.get(i).cloned(),
+            _ => None,
+        };
+        match (written, d.presence) {
+            (Some(_), _) if inner.is_some() => out.push_str(&format!("# {label}{unit}: {}\n", d.doc)),
+            (Some(v), Presence::Required(_)) => out.push_str(&format!("# {}{unit} (required)\n{name} = {v}\n", d.doc)),
+            (Some(v), _) => out.push_str(&format!("# {}{unit}\n{name} = {v}\n", d.doc)),
+            (None, Presence::Optional(ex)) => out.push_str(&format!("# {}{unit} (optional)\n# {name} = {ex}\n", d.doc)),
+            (None, Presence::Variant(table)) => {
+                out.push_str(&format!("# {label}{unit}: {} (e.g. {name} = {table})\n", d.doc))
+            }
+            (None, _) => out.push_str(&format!("# {label}{unit}: {} (not set)\n", d.doc)),
+        }
+        // Write an inline table once, after the docs of its last key.
+        if inner.is_some() {
+            let last_of_table = KEYS
+                .iter()
+                .rev()
+                .find(|e| e.key.starts_with(&format!("{sec}.{name}.")))
+                .is_some_and(|e| e.key == d.key);
+            if last_of_table {
+                if let Some(v) = current {
+                    out.push_str(&format!("{name} = {v}\n"));
+                }
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{parse_scenario_with, Override};
+    use std::collections::BTreeSet;
+    use std::path::Path;
+
+    /// Every leaf key of a serialised scenario (tables flattened, arrays kept whole).
+    fn leaf_keys(prefix: &str, t: &toml::Table, out: &mut BTreeSet<String>) {
+        for (k, v) in t {
+            let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+            match v {
+                toml::Value::Table(inner) => leaf_keys(&key, inner, out),
+                _ => {
+                    out.insert(key);
+                }
+            }
+        }
+    }
+
+    fn keys_of(scn: &Scenario) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        leaf_keys("", &toml::Table::try_from(scn).unwrap(), &mut out);
+        out
+    }
+
+    #[test]
+    fn the_table_names_every_key_of_the_types_and_no_other() {
+        // The default scenario, then every optional key set to its example
+        // (each accepted by the parser, so each exists in the types), then
+        // the other variant of each tagged table.
+        let mut all = keys_of(&default_scenario());
+        let base = toml::to_string(&default_scenario()).unwrap();
+        let mut optional = Vec::new();
+        for d in KEYS {
+            match d.presence {
+                Presence::Optional(ex) => optional.push(Override::parse(&format!("{}={ex}", d.key)).unwrap()),
+                Presence::Variant(table) => {
+                    let parent = d.key.rsplit_once('.').unwrap().0;
+                    let set = [Override::parse(&format!("{parent}={table}")).unwrap()];
+                    let scn = parse_scenario_with(&base, Path::new("t.toml"), &set).map_err(|e| e.to_string()).unwrap();
+                    all.extend(keys_of(&scn));
+                }
+                _ => {}
+            }
+        }
+        let scn = parse_scenario_with(&base, Path::new("t.toml"), &optional).map_err(|e| e.to_string()).unwrap();
+        all.extend(keys_of(&scn));
+        all.remove("overrides");
+        let documented: BTreeSet<String> = KEYS.iter().map(|d| d.key.to_string()).filter(|k| k != "overrides").collect();
+        let undocumented: Vec<_> = all.difference(&documented).collect();
+        let unknown: Vec<_> = documented.difference(&all).collect();
+        assert!(undocumented.is_empty(), "keys of Scenario missing from KEYS: {undocumented:?}");
+        assert!(unknown.is_empty(), "KEYS names keys Scenario does not have: {unknown:?}");
+        // Every section of the types is in SECTIONS.
+        let sections: BTreeSet<&str> = KEYS.iter().filter_map(|d| d.key.split_once('.').map(|s| s.0)).collect();
+        let listed: BTreeSet<&str> = SECTIONS.iter().map(|s| s.0).collect();
+        assert_eq!(sections, listed);
+    }
+
+    #[test]
+    fn the_printed_defaults_parse_back_to_the_default_scenario() {
+        let text = annotated_toml(&default_scenario(), "defaults");
+        let back = parse_scenario_with(&text, Path::new("defaults.toml"), &[]).map_err(|e| e.to_string()).unwrap();
+        assert_eq!(back, default_scenario());
+        // Every documented key is printed: as a live key or commented out.
+        for d in KEYS {
+            let name = d.key.rsplit('.').next().unwrap();
+            assert!(text.contains(name), "{} missing from --defaults", d.key);
+        }
+        assert!(text.contains("period_s = 1.0"), "{text}");
+        assert!(text.contains("# control period (one tick); the telescope's sample rate is 1/period [s]"), "{text}");
+    }
+}

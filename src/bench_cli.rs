@@ -4,6 +4,7 @@
 use clap::{Args, Subcommand};
 use finepoint_controller::SolverPreset;
 use finepoint_runtime::commands::bench_mpc::BenchMpcRequest;
+use finepoint_runtime::scenario::Override;
 use std::path::PathBuf;
 
 /// What to benchmark.
@@ -36,6 +37,9 @@ pub struct BenchMpcArgs {
     /// Scenario whose closed loop supplies the controller's inputs
     #[arg(long, default_value = "configs/paper-demo.toml")]
     scenario: PathBuf,
+    /// Override one scenario key, e.g. `--set controller.solver=fast` (repeatable; validated like the file)
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
+    set: Vec<String>,
     /// Solver preset (default: the scenario's)
     #[arg(long, value_enum)]
     preset: Option<PresetArg>,
@@ -48,8 +52,13 @@ pub struct BenchMpcArgs {
 }
 
 impl BenchMpcArgs {
-    /// The request for the runtime.
-    pub fn request(self) -> BenchMpcRequest {
+    /// The `--set` arguments as given.
+    pub fn set(&self) -> &[String] {
+        &self.set
+    }
+
+    /// The request for the runtime, with the parsed `--set` overrides.
+    pub fn request(self, overrides: Vec<Override>) -> BenchMpcRequest {
         BenchMpcRequest {
             scenario: self.scenario,
             horizons: self.horizons,
@@ -61,6 +70,7 @@ impl BenchMpcArgs {
             }),
             json: self.json,
             out: self.out,
+            overrides,
         }
     }
 }

@@ -5,8 +5,9 @@ mod bench_cli;
 use clap::{Args, Parser, Subcommand};
 use finepoint_plant::orbit::OrbitDispersion;
 use finepoint_runtime::commands::{
-    bench_mpc, campaign, clean, disturbances, replay, run, sensing, CommandError, EXIT_SIGINT, EXIT_SIGTERM,
+    bench_mpc, campaign, clean, disturbances, replay, run, scenario, sensing, CommandError, EXIT_SIGINT, EXIT_SIGTERM,
 };
+use finepoint_runtime::scenario::{parse_overrides, Override};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::nodes::NodeError;
 use finepoint_runtime::process::{run_child, watch_signals, ChildError, Role, StopSignals};
@@ -21,9 +22,29 @@ const EXIT_CODES: &str = "\
 Exit codes:
   0    success
   1    the run failed: a node died or hung, a numeric fault, a replay that differs
-  2    usage or configuration error: bad option, bad scenario, missing or malformed file
+  2    usage or configuration error: bad option, bad scenario or --set, missing or malformed file
   130  stopped by SIGINT (a second SIGINT exits at once, still removing shared memory)
   143  stopped by SIGTERM";
+
+const RUN_HELP: &str = "\
+trajectory.csv `status` codes:
+  0 solved          the MPC's QP solved; its command applied
+  1 almost_solved   clarabel's AlmostSolved, applied (unless controller.accept_almost_solved = false)
+  2 lqr_fallback    the QP failed; the LQR law's command applied
+  3 lqr             the LQR law by design (controller.kind = \"lqr\"): no QP, not a failure
+  4 missed          paced mode: the command missed its deadline; the last one held
+  5 no_estimate     no valid estimate yet; zero torque
+
+NEES (estimator.nees_mean): the estimation error squared, normalised by the
+filter's own covariance, averaged over the run. A consistent filter shows the
+number of states it covers: 15 for the full 15-state MEKF, 3 for attitude
+alone. Much larger: overconfident (its covariance is too small); much smaller:
+too pessimistic.
+
+--set section.key=value (repeatable) changes one scenario key before the file
+is validated, e.g. `--set controller.horizon=50 --set clock.duration_s=120`;
+the overrides are recorded in the log header and the resolved scenario
+(`finepoint scenario --resolve FILE --set …` prints it).";
 
 /// The most `--spin-us` accepted: one second of polling per wait.
 const MAX_SPIN_US: u64 = 1_000_000;
@@ -39,6 +60,7 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Run a closed-loop scenario (plant, sensors, MEKF, MPC/LQR) and report pointing
+    #[command(after_help = RUN_HELP)]
     Run(RunArgs),
     /// Replay a recorded run and compare every estimate and command bit for bit
     Replay(ReplayArgs),
@@ -57,9 +79,25 @@ enum Command {
     Campaign(CampaignArgs),
     /// Remove the iceoryx2 files of finepoint runs whose process is gone
     Clean(CleanArgs),
+    /// Print every scenario key with its default, unit and doc, or what a file resolves to
+    Scenario(ScenarioArgs),
     /// Serve as a node process of an iceoryx2 run (started by `run`)
     #[command(hide = true)]
     Node(NodeArgs),
+}
+
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("what").required(true).args(["defaults", "resolve"])))]
+struct ScenarioArgs {
+    /// Print a complete scenario: every key, its default, unit and one-line doc
+    #[arg(long)]
+    defaults: bool,
+    /// Print what this scenario file resolves to (every key, defaults filled in)
+    #[arg(long, value_name = "FILE")]
+    resolve: Option<PathBuf>,
+    /// With --resolve: override one scenario key, e.g. `--set controller.horizon=50` (repeatable)
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE", requires = "resolve")]
+    set: Vec<String>,
 }
 
 #[derive(Debug, Args)]
@@ -114,15 +152,18 @@ struct NodeArgs {
 struct RunArgs {
     /// Scenario file (TOML), e.g. configs/paper-demo.toml
     scenario: PathBuf,
+    /// Override one scenario key, e.g. `--set controller.horizon=50` (repeatable; validated like the file)
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
+    set: Vec<String>,
     /// How estimator and controller are connected
     #[arg(long, value_enum, default_value = "ipc")]
     transport: TransportArg,
     /// Lockstep (deterministic) or paced (wall-clock deadlines)
     #[arg(long, value_enum, default_value = "lockstep")]
     mode: ModeArg,
-    /// Paced mode: run this many times faster than real time
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    speedup: f64,
+    /// Paced mode only: run this many times faster than real time [default: 1]
+    #[arg(long, allow_negative_numbers = true)]
+    speedup: Option<f64>,
     /// iceoryx2: poll this long before sleeping when waiting for a message [µs] (for dedicated cores)
     #[arg(long, default_value_t = 0)]
     spin_us: u64,
@@ -159,6 +200,9 @@ struct LogArgs {
     /// Export each channel as CSV into this directory
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Print the recorded (resolved) scenario as TOML instead of the header
+    #[arg(long, conflicts_with = "csv")]
+    scenario: bool,
 }
 
 #[derive(Debug, Args)]
@@ -240,6 +284,9 @@ struct CampaignArgs {
     /// Campaign file (TOML), e.g. configs/campaigns/pointing-vs-sensing.toml
     #[arg(required = true)]
     campaign: Option<PathBuf>,
+    /// Override one key of the base scenario, e.g. `--set controller.horizon=50` (repeatable; give the same to every shard)
+    #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
+    set: Vec<String>,
     /// Trials per level (default: the file's trials_per_level)
     #[arg(long)]
     trials: Option<u64>,
@@ -312,6 +359,11 @@ fn ipc_options(spin_us: u64, stop: &Signals, pin: Option<Vec<usize>>) -> anyhow:
     Ok(IpcOptions { exe: std::env::current_exe()?, wait, stop: Some(Arc::clone(&stop.stop)), prefix: None, pin })
 }
 
+/// Parse `--set` arguments (a bad one is a usage error).
+fn overrides(set: &[String]) -> anyhow::Result<Vec<Override>> {
+    parse_overrides(set).map_err(usage)
+}
+
 /// What SIGINT and SIGTERM set (see `finepoint_runtime::process::watch_signals`).
 type Signals = StopSignals;
 
@@ -327,11 +379,33 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 return Ok(ExitCode::FAILURE);
             }
         }
-        Command::Log(a) => replay::run_log(&a.log, a.csv.as_ref())?,
-        Command::Bench { kind: bench_cli::BenchKind::Mpc(a) } => bench_mpc::run(&a.request())?,
+        Command::Log(a) => replay::run_log(&a.log, a.csv.as_ref(), a.scenario)?,
+        Command::Scenario(a) => scenario::run(a.resolve.as_deref(), &overrides(&a.set)?)?,
+        Command::Bench { kind: bench_cli::BenchKind::Mpc(a) } => {
+            let set = overrides(a.set())?;
+            bench_mpc::run(&a.request(set))?
+        }
         Command::Run(a) => {
-            if !(a.speedup.is_finite() && a.speedup > 0.0) {
-                return Err(usage(format!("`--speedup` = {} is not allowed: a finite number > 0", a.speedup)));
+            let set = overrides(&a.set)?;
+            let speedup = match (a.mode, a.speedup) {
+                (ModeArg::Paced, s) => s.unwrap_or(1.0),
+                (ModeArg::Lockstep, None) => 1.0,
+                (ModeArg::Lockstep, Some(_)) => {
+                    return Err(usage(
+                        "`--speedup` only applies with `--mode paced` (lockstep runs as fast as the nodes allow)".into(),
+                    ))
+                }
+            };
+            if !(speedup.is_finite() && speedup > 0.0) {
+                return Err(usage(format!("`--speedup` = {speedup} is not allowed: a finite number > 0")));
+            }
+            if matches!(a.transport, TransportArg::Inproc) {
+                if a.spin_us != 0 {
+                    return Err(usage("`--spin-us` only applies with `--transport ipc` (inproc threads block on channels)".into()));
+                }
+                if a.pin.is_some() {
+                    return Err(usage("`--pin` only applies with `--transport ipc` (it pins the three processes)".into()));
+                }
             }
             let sig = signals.insert(watch_signals()?);
             let transport = match a.transport {
@@ -340,7 +414,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             };
             let mode = match a.mode {
                 ModeArg::Lockstep => Mode::Lockstep,
-                ModeArg::Paced => Mode::Paced { speedup: a.speedup },
+                ModeArg::Paced => Mode::Paced { speedup },
             };
             run::run(&run::RunRequest {
                 scenario: a.scenario,
@@ -350,6 +424,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 json: a.json,
                 record: a.record,
                 stop: Some(Arc::clone(&sig.stop)),
+                overrides: set,
             })?
         }
         Command::Clean(a) => {
@@ -376,6 +451,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                         transport,
                         out: a.out,
                         record: a.record,
+                        overrides: overrides(&a.set)?,
                     })?
                 }
                 (None, None) => {

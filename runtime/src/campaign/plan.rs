@@ -5,7 +5,7 @@
 use super::config::CampaignFile;
 use super::dotted::set_dotted;
 use super::CampaignError;
-use crate::scenario::{load_scenario, Scenario};
+use crate::scenario::{load_scenario_with, resolve_table, Override, Scenario};
 use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::orbit::OrbitDispersion;
 use finepoint_plant::spacecraft::InertiaDispersion;
@@ -74,6 +74,12 @@ fn cartesian(axes: &[(String, Vec<f64>)]) -> Vec<Vec<(String, f64)>> {
 impl Plan {
     /// Read, parse and validate `path` and its base scenario.
     pub fn load(path: &Path, trials_override: Option<u64>) -> Result<Self, CampaignError> {
+        Self::load_with(path, trials_override, &[])
+    }
+
+    /// [`Plan::load`] with `--set` overrides applied to the base scenario
+    /// (before the campaign's own keys and sweeps).
+    pub fn load_with(path: &Path, trials_override: Option<u64>, overrides: &[Override]) -> Result<Self, CampaignError> {
         let text = std::fs::read_to_string(path).map_err(|source| CampaignError::Read { path: path.to_path_buf(), source })?;
         let file: CampaignFile = toml::from_str(&text)
             .map_err(|e| CampaignError::Parse { path: path.to_path_buf(), message: e.to_string().trim_end().to_string() })?;
@@ -85,11 +91,10 @@ impl Plan {
             }
         }
         let scenario_path = path.parent().unwrap_or(Path::new(".")).join(&file.scenario);
-        let base = load_scenario(&scenario_path)?;
+        let base = load_scenario_with(&scenario_path, overrides)?;
         let base_text = std::fs::read_to_string(&scenario_path)
             .map_err(|source| CampaignError::Read { path: scenario_path.clone(), source })?;
-        let mut base_value: toml::Value = toml::from_str(&base_text)
-            .map_err(|e| CampaignError::Parse { path: scenario_path.clone(), message: e.to_string() })?;
+        let mut base_value = toml::Value::Table(resolve_table(&base_text, &scenario_path, overrides)?);
         let measure_s = match file.measure_s {
             Some(m) => m,
             None => base.clock.duration_s - file.warmup_s,

@@ -16,7 +16,7 @@ use super::CommandError;
 use crate::nodes::ControllerNode;
 use crate::output::OutputDir;
 use crate::plot::{LogLogChart, RefLine, Series};
-use crate::scenario::{load_scenario, Scenario};
+use crate::scenario::{load_scenario_with, Scenario};
 use crate::scheduler::Mode;
 use finepoint_controller::{finite_horizon_gain, ControllerKind, Lqr, PointingModel, SolverPreset};
 use finepoint_msgs::status;
@@ -44,6 +44,8 @@ pub struct BenchMpcRequest {
     pub json: bool,
     /// Write bench_mpc.csv and bench_mpc.svg here.
     pub out: Option<PathBuf>,
+    /// `--set` overrides applied to the scenario file.
+    pub overrides: Vec<crate::scenario::Override>,
 }
 
 /// Solve-time percentiles, µs.
@@ -170,7 +172,7 @@ fn bench_horizon(scn: &Scenario, estimates: &[finepoint_msgs::Estimate], n: usiz
 
 /// Measure every horizon of `req` (no files written).
 pub fn measure(req: &BenchMpcRequest) -> Result<BenchMpcReport, CommandError> {
-    let mut scn = load_scenario(&req.scenario)?;
+    let mut scn = load_scenario_with(&req.scenario, &req.overrides)?;
     if let Some(p) = req.preset {
         scn.controller.solver = p;
     }

@@ -42,6 +42,8 @@ pub struct CampaignRequest {
     pub out: Option<PathBuf>,
     /// With `trial`: record every message of the trial into this log.
     pub record: Option<PathBuf>,
+    /// `--set` overrides of the base scenario.
+    pub overrides: Vec<crate::scenario::Override>,
 }
 
 /// Parse `--shard i/n`.
@@ -162,7 +164,7 @@ fn print_summary(s: &CampaignSummary, work: &Work) {
 
 /// Run the campaign (or its shard, or one trial); `Ok(false)` when a trial failed.
 pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
-    let plan = Plan::load(&r.file, r.trials)?;
+    let plan = Plan::load_with(&r.file, r.trials, &r.overrides)?;
     let total = plan.trials();
     let root = r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("campaign-{}", plan.file.name)));
     let out = OutputDir::create(&root)?;

@@ -7,6 +7,7 @@ pub mod clean;
 pub mod disturbances;
 pub mod replay;
 pub mod run;
+pub mod scenario;
 pub mod sensing;
 
 /// Why a command failed; every message says what to change.

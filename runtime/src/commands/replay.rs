@@ -28,10 +28,19 @@ pub fn run_replay(
     }
 }
 
-/// Print a log's header and per-channel counts; optionally export CSV.
-pub fn run_log(path: &Path, csv: Option<&PathBuf>) -> Result<(), CommandError> {
+/// Print a log's header and per-channel counts (or, with `scenario`, the
+/// recorded scenario as TOML); optionally export CSV.
+pub fn run_log(path: &Path, csv: Option<&PathBuf>, scenario: bool) -> Result<(), CommandError> {
     let (log, damage) = read_log_prefix(path)?;
     let h = &log.header;
+    if scenario {
+        // As recorded: the resolved scenario the run used, `--set` overrides listed in `overrides`.
+        print!("{}", h.scenario_toml);
+        if !h.scenario_toml.ends_with('\n') {
+            println!();
+        }
+        return damage.map_or(Ok(()), |e| Err(e.into()));
+    }
     println!("{}", path.display());
     println!("  finepoint version  {}", h.finepoint_version);
     println!("  scenario           {} (seed {})", h.scenario_name, h.seed);

@@ -7,7 +7,7 @@ use crate::run_report::{
     digest_records, pointing_plot, tick_metrics, trajectory_rows, FlightModelSummary, InertiaSummary, Latency, Processes,
     RunSummary, TickMetrics,
 };
-use crate::scenario::{load_scenario, ApplyCommand, Scenario};
+use crate::scenario::{load_scenario_with, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
 use crate::scheduler::{run_inproc, run_ipc, DriveOutcome, Mode, RunError, TickRecord};
 use finepoint_controller::ControllerKind;
@@ -30,6 +30,8 @@ pub struct RunRequest {
     pub record: Option<PathBuf>,
     /// Set by SIGINT/SIGTERM (the iceoryx2 transport carries its own in its options).
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+    /// `--set` overrides applied to the scenario file.
+    pub overrides: Vec<crate::scenario::Override>,
 }
 
 /// A run's records, metrics, latency and summary (of the ticks finished,
@@ -287,7 +289,7 @@ pub fn write_run_outputs(o: &RunOutcome, out: &OutputDir) -> Result<Vec<PathBuf>
 
 /// Load, run, write trajectory.csv, pointing.svg, summary.json, latency.{hgrm,svg}, print.
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
-    let scn = load_scenario(&r.scenario)?;
+    let scn = load_scenario_with(&r.scenario, &r.overrides)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
     let mut writer = match &r.record {
         Some(path) => Some(create_log(path, &scn, r.transport.name(), r.mode)?),

@@ -100,7 +100,7 @@ pub fn parse_scenario_with(text: &str, path: &Path, overrides: &[Override]) -> R
         resolved.as_str()
     };
     let scenario: Scenario = toml::from_str(source).map_err(|e| {
-        let key = e.span().and_then(|s| KeyMap::new(source).key_at(s.start));
+        let key = e.span().and_then(|s| KeyMap::new(source).key_at(s.start)).map(|k| refine(&k, e.message()));
         match key {
             Some(key) => {
                 let unit = unit_of(&key).map(|u| format!(" (`{key}` is in {u})")).unwrap_or_default();
@@ -122,6 +122,15 @@ pub fn parse_scenario_with(text: &str, path: &Path, overrides: &[Override]) -> R
         ScenarioError::Invalid { path: path.to_path_buf(), at: where_is(&keys, overrides, &source.key, true), source }
     })?;
     Ok(scenario)
+}
+
+/// serde names an unknown field of an inline table only in its message
+/// (the span covers the table): name the field itself.
+fn refine(key: &str, message: &str) -> String {
+    match message.strip_prefix("unknown field `").and_then(|m| m.split_once('`')) {
+        Some((field, _)) if !key.ends_with(&format!(".{field}")) && key != field => format!("{key}.{field}"),
+        _ => key.to_string(),
+    }
 }
 
 /// Where `key` was set: the last `--set` naming it or a table above it,

@@ -3,7 +3,7 @@
 use super::run::Transport;
 use super::CommandError;
 use crate::output::OutputDir;
-use crate::record::{export_csv, read_log, read_log_prefix, replay_with_stop, Channel};
+use crate::record::{export_csv, read_log, read_log_prefix, replay_with_stop, Channel, DiffSummary, Extreme};
 use crate::run_report::digest_log;
 use std::path::{Path, PathBuf};
 
@@ -23,9 +23,37 @@ pub fn run_replay(
         }
         Some(d) => {
             println!("differs at tick {} on channel {}: field {} was {} and is now {}", d.tick, d.channel, d.field, d.old, d.new);
+            print!("{}", difference_text(&report.summary, report.ticks));
             Ok(false)
         }
     }
+}
+
+/// What a user needs after a difference: how much differs, by how much,
+/// and what that suggests (README "When replay differs").
+pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
+    let extreme = |kind: &str, e: &Option<Extreme>| match e {
+        Some(e) => format!(
+            "  largest {kind} difference {:.3e}: {} {} at tick {} (was {:e}, is now {:e})\n",
+            e.size, e.channel, e.field, e.tick, e.old, e.new
+        ),
+        None => format!("  largest {kind} difference: none among the floating-point fields\n"),
+    };
+    let mut out = String::from("  (\"was\" = recorded in the log; \"is now\" = what this build computes from the same recorded inputs)\n");
+    out.push_str(&format!(
+        "  {} field values differ ({} of them integers: counters, flags, status codes) on {} of {} ticks\n",
+        s.fields, s.integer_fields, s.ticks, ticks
+    ));
+    out.push_str(&extreme("absolute", &s.max_abs));
+    out.push_str(&extreme("relative", &s.max_rel));
+    out.push_str(if s.looks_like_rounding() {
+        "  every difference is a floating-point one of at most 1e-9 relative: this looks like rounding\n  \
+         (another compiler, CPU or libm), not a change of behaviour\n"
+    } else {
+        "  integer fields differ or a relative difference exceeds 1e-9: this looks like a change of behaviour\n"
+    });
+    out.push_str("  see README \"When replay differs\" (re-record deliberately with `run … --record`)\n");
+    out
 }
 
 /// Print a log's header and per-channel counts (or, with `scenario`, the

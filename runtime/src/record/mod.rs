@@ -23,7 +23,7 @@ mod reader;
 mod replay;
 mod writer;
 
-pub use diff::{first_difference, Difference};
+pub use diff::{first_difference, DiffSummary, Difference, Extreme};
 pub use export::export_csv;
 pub use format::{Applied, Channel, LogHeader, FORMAT_VERSION, MAGIC};
 pub use reader::{parse_log_prefix, read_log, read_log_prefix, Log, LogError, LoggedTick};

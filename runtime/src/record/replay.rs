@@ -3,7 +3,7 @@
 //! with `full`, first re-run the plant and sensors from the recorded seeds
 //! (fed the recorded commands) and compare the sensor samples.
 
-use super::diff::{first_difference, Difference};
+use super::diff::{DiffSummary, Difference};
 use super::format::Applied;
 use super::reader::{Log, LoggedTick};
 use crate::nodes::Ticked;
@@ -23,6 +23,10 @@ pub struct ReplayReport {
     pub records: u64,
     /// The first difference, if any.
     pub difference: Option<Difference>,
+    /// Every difference over the whole log, counted (the replay does not
+    /// stop at the first: estimator and controller are fed the recorded
+    /// inputs, so later ticks are still comparable).
+    pub summary: DiffSummary,
 }
 
 /// Why a replay could not run.
@@ -36,21 +40,20 @@ pub enum ReplayError {
     Run(#[from] RunError),
 }
 
-fn replay_plant(scn: &Scenario, ticks: &[LoggedTick]) -> Result<(u64, Option<Difference>), ReplayError> {
+fn replay_plant(scn: &Scenario, ticks: &[LoggedTick]) -> Result<DiffSummary, ReplayError> {
     let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
-    for (i, t) in ticks.iter().enumerate() {
+    let mut summary = DiffSummary::default();
+    for t in ticks {
         let (sample, _) = plant.sample();
-        if let Some(d) = first_difference(t.tick, "sensors", &t.sample, &sample) {
-            return Ok((i as u64 + 1, Some(d)));
-        }
+        summary.add(t.tick, "sensors", &t.sample, &sample);
         plant.advance(&Vector3::from(t.command.torque_b_nm), t.applied.switch_steps as usize);
     }
-    Ok((ticks.len() as u64, None))
+    Ok(summary)
 }
 
-fn replay_nodes(ticks: &[LoggedTick], ports: Ports<'_>) -> Result<(u64, Option<Difference>), RunError> {
+fn replay_nodes(ticks: &[LoggedTick], ports: Ports<'_>) -> Result<DiffSummary, RunError> {
     let (sensors, estimates, commands, mut watch) = ports.split();
-    let mut compared = 0;
+    let mut summary = DiffSummary::default();
     for t in ticks {
         let k = t.tick;
         if let Err(e) = watch.check(k) {
@@ -64,22 +67,15 @@ fn replay_nodes(ticks: &[LoggedTick], ports: Ports<'_>) -> Result<(u64, Option<D
             // Without a deadline a receive returns a message or an error.
             return Err(RunError::Silent { peer: "controller", seconds: watch.peer_timeout.as_secs_f64(), tick: k });
         };
-        let mut diff = None;
         if t.applied.flags & Applied::ESTIMATE_MISSING == 0 {
-            compared += 1;
-            diff = first_difference(k, "estimate", &t.estimate, &est);
+            summary.add(k, "estimate", &t.estimate, &est);
         }
-        if diff.is_none() && t.applied.flags & Applied::COMMAND_MISSED == 0 {
-            compared += 1;
-            diff = first_difference(k, "command", &t.command, &cmd);
-        }
-        if diff.is_some() {
-            sensors.publish(&SensorSample::stop())?;
-            return Ok((compared, diff));
+        if t.applied.flags & Applied::COMMAND_MISSED == 0 {
+            summary.add(k, "command", &t.command, &cmd);
         }
     }
     sensors.publish(&SensorSample::stop())?;
-    Ok((compared, None))
+    Ok(summary)
 }
 
 /// Replay `log` over `transport`.
@@ -96,17 +92,20 @@ pub fn replay_with_stop(
     stop: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<ReplayReport, ReplayError> {
     let scn = parse_scenario(&log.header.scenario_toml, Path::new("<log header>"))?;
+    let ticks = log.ticks.len() as u64;
     let mut records = 0;
     if full {
-        let (n, d) = replay_plant(&scn, &log.ticks)?;
-        records += n;
-        if d.is_some() {
-            return Ok(ReplayReport { ticks: log.ticks.len() as u64, records, difference: d });
+        // The plant's samples differ: the nodes' comparison would only
+        // repeat it (they are fed the recorded samples either way).
+        let summary = replay_plant(&scn, &log.ticks)?;
+        records += summary.compared;
+        if !summary.identical() {
+            return Ok(ReplayReport { ticks, records, difference: summary.first.clone(), summary });
         }
     }
-    let (n, difference) = match transport {
+    let summary = match transport {
         Transport::Inproc => with_inproc_nodes(&scn, stop, |ports| replay_nodes(&log.ticks, ports))?,
         Transport::Ipc(opts) => with_ipc_nodes(&scn, opts, |ports| replay_nodes(&log.ticks, ports))?.0,
     };
-    Ok(ReplayReport { ticks: log.ticks.len() as u64, records: records + n, difference })
+    Ok(ReplayReport { ticks, records: records + summary.compared, difference: summary.first.clone(), summary })
 }

@@ -103,7 +103,7 @@ pub fn parse_scenario_with(text: &str, path: &Path, overrides: &[Override]) -> R
         let key = e.span().and_then(|s| KeyMap::new(source).key_at(s.start)).map(|k| refine(&k, e.message()));
         match key {
             Some(key) => {
-                let unit = unit_of(&key).map(|u| format!(" (`{key}` is in {u})")).unwrap_or_default();
+                let unit = unit_of(&key).map(|u| format!(" (a value in {u})")).unwrap_or_default();
                 ScenarioError::Parse {
                     path: path.to_path_buf(),
                     at: where_is(&keys, overrides, &key, false),

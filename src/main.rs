@@ -27,12 +27,12 @@ Exit codes:
   143  stopped by SIGTERM";
 
 const RUN_HELP: &str = "\
-trajectory.csv `status` codes:
+trajectory.csv `status` codes (finepoint_msgs::status):
   0 solved          the MPC's QP solved; its command applied
   1 almost_solved   clarabel's AlmostSolved, applied (unless controller.accept_almost_solved = false)
-  2 lqr_fallback    the QP failed; the LQR law's command applied
+  2 fallback        the QP failed; the LQR law's command applied instead
   3 lqr             the LQR law by design (controller.kind = \"lqr\"): no QP, not a failure
-  4 missed          paced mode: the command missed its deadline; the last one held
+  4 held            paced mode: no command by the deadline; the last one held
   5 no_estimate     no valid estimate yet; zero torque
 
 NEES (estimator.nees_mean): the estimation error squared, normalised by the

@@ -35,7 +35,7 @@ fn twenty_trials_spectrum_shape_and_repeatability() {
     assert!((1.72e-4..1.80e-4).contains(&f_orb), "{f_orb}");
     // The study: almost all the energy between 0.1 and 10 mHz.
     assert!(s["band_fraction_0p1_to_10_mhz"].as_f64().unwrap() >= 0.9);
-    let gg = s["peak_by_source"]["gravity_gradient"][0].as_f64().unwrap() / f_orb;
+    let gg = s["peak_by_source"]["gravity_gradient"]["frequency_hz"].as_f64().unwrap() / f_orb;
     assert!((gg - 2.0).abs() < 0.1, "gravity-gradient peak at {gg} f_orb");
     // The envelope's peak is on f_orb or 2 f_orb, ±5 % (see README).
     let h = s["peak_frequency_hz"].as_f64().unwrap() / f_orb;

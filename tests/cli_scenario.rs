@@ -30,3 +30,29 @@ fn defaults_run_as_a_scenario_and_resolve_shows_every_key() {
     let o = finepoint(&["scenario"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn readme_maps_every_section_to_its_type_and_help_names_every_status() {
+    let readme = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let start = readme.find("<!-- sections -->").expect("README has the section table");
+    let rows: Vec<(String, String)> = readme[start..]
+        .lines()
+        .skip(3)
+        .take_while(|l| l.starts_with('|'))
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').map(|c| c.trim().trim_matches('`')).collect();
+            (cells[1].trim_matches(['[', ']']).to_string(), cells[2].to_string())
+        })
+        .collect();
+    let expected: Vec<(String, String)> =
+        finepoint_runtime::scenario::reference::SECTIONS.iter().map(|(s, t)| (s.to_string(), t.to_string())).collect();
+    assert_eq!(rows, expected);
+    // `run --help` names every status code by the name the messages use.
+    let o = finepoint(&["run", "--help"]);
+    let help = String::from_utf8_lossy(&o.stdout).into_owned();
+    for code in 0..=5 {
+        let name = finepoint_msgs::status::name(code);
+        assert!(help.lines().any(|l| l.trim_start().starts_with(&format!("{code} {name} "))), "no status {code} {name} in:\n{help}");
+    }
+    assert!(help.contains("15 for the full 15-state MEKF, 3 for attitude"), "{help}");
+}

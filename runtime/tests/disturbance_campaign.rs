@@ -30,8 +30,8 @@ fn opts(trials: u64, seed: u64) -> CampaignOptions {
 fn source_peaks_sit_on_their_harmonics_and_energy_is_in_band() {
     let r = run_campaign(&opts(8, 42), false).unwrap();
     let s = &r.summary;
-    let gg = s.peak_by_source.gravity_gradient.0 / s.orbital_frequency_hz;
-    let drag = s.peak_by_source.drag.0 / s.orbital_frequency_hz;
+    let gg = s.peak_by_source.gravity_gradient.frequency_hz / s.orbital_frequency_hz;
+    let drag = s.peak_by_source.drag.frequency_hz / s.orbital_frequency_hz;
     assert!((gg - 2.0).abs() < 0.1, "gravity-gradient peak at {gg} f_orb");
     assert!((drag - 1.0).abs() < 0.05, "drag peak at {drag} f_orb");
     // The study: essentially all the energy between 0.1 and 10 mHz.

@@ -1,7 +1,7 @@
 //! `finepoint disturbances`: the Monte Carlo disturbance-torque spectrum.
 
 use super::CommandError;
-use crate::disturbance_campaign::{run_campaign, write_outputs, CampaignOptions, HARMONIC_TOLERANCE};
+use crate::disturbance_campaign::{run_campaign, write_outputs, CampaignOptions};
 use crate::output::OutputDir;
 use finepoint_plant::spacecraft::InertiaDispersion;
 use finepoint_plant::validate::{in_range, non_negative, ConfigError};
@@ -39,49 +39,7 @@ pub fn run(r: &DisturbancesRequest) -> Result<(), CommandError> {
     if r.json {
         println!("{}", serde_json::to_string_pretty(s).expect("summary serialises"));
     } else {
-        println!(
-            "disturbance spectrum: {} trials, seed {}, {} orbital periods at {} Hz",
-            s.trials, s.seed, s.periods, s.sample_rate_hz
-        );
-        println!("  mean orbital frequency   {:.4e} Hz", s.orbital_frequency_hz);
-        println!(
-            "  envelope peak            {:.4e} Hz  ({:.2} × orbital)  {:.3} µN·m/√Hz",
-            s.peak_frequency_hz, s.peak_harmonic, s.peak_asd_unm_per_rthz
-        );
-        let p = &s.peak_by_source;
-        println!(
-            "  peak by source           gravity gradient {:.3e} Hz {:.3} | drag {:.3e} Hz {:.3} | solar {:.3e} Hz {:.3}",
-            p.gravity_gradient.0, p.gravity_gradient.1, p.drag.0, p.drag.1, p.solar.0, p.solar.1
-        );
-        println!(
-            "  energy in 0.1–10 mHz     {:.1} % (envelope), {:.1} % (median trial)",
-            100.0 * s.band_fraction_0p1_to_10_mhz,
-            100.0 * s.band_fraction_trial_median
-        );
-        println!("  median RMS torque        {:.4} µN·m", s.rms_total_median_unm);
-        let c = &s.study_check;
-        println!(
-            "  study check              {}: peak {:.3} × f_orb ({} f_orb ± {:.0} %: {}), band fraction {:.4} (≥ {})",
-            if c.passed { "pass" } else { "FAIL" },
-            c.peak_to_orbital_ratio,
-            c.nearest_harmonic,
-            100.0 * HARMONIC_TOLERANCE,
-            if c.peak_on_f_orb_or_2f_orb { "yes" } else { "no" },
-            c.band_fraction_0p1_to_10_mhz,
-            c.band_fraction_min
-        );
-        for h in &s.dominant_source_by_harmonic.harmonics {
-            let a = &h.asd_study_unm_per_rthz;
-            println!(
-                "  {} f_orb dominant         {:<16} (gravity gradient {:.3}, drag {:.3}, solar {:.3})",
-                h.harmonic,
-                h.dominant.label(),
-                a.gravity_gradient,
-                a.drag,
-                a.solar
-            );
-        }
-        println!("  ASD units                {}", s.asd_units);
+        print!("{}", s.text());
     }
     for p in written {
         eprintln!("wrote {}", p.display());

@@ -6,7 +6,10 @@ use super::check::{DominantSources, StudyCheck, ASD_UNITS, BAND_HI_HZ, BAND_LO_H
 use super::{CampaignOptions, CampaignResult, Envelopes, TrialResult};
 use crate::output::{OutputDir, OutputError};
 use crate::plot::{decimate_log_max, LogLogChart, RefLine, Series, PALETTE};
+use crate::spectrum::Spectrum;
+use finepoint_plant::constants::R_EARTH_M;
 use serde::Serialize;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The summary written to summary.json.
@@ -30,11 +33,13 @@ pub struct Summary {
     pub peak_harmonic: f64,
     /// Height of the max-envelope peak, µN·m/√Hz.
     pub peak_asd_unm_per_rthz: f64,
+    /// The trial whose spectrum makes the envelope's peak (its row in trials.csv).
+    pub peak_trial: u64,
     /// Fraction of the envelope's spectral energy between 0.1 and 10 mHz.
     pub band_fraction_0p1_to_10_mhz: f64,
     /// Median over trials of each trial's own band fraction.
     pub band_fraction_trial_median: f64,
-    /// Per-source envelope peaks: (frequency Hz, µN·m/√Hz).
+    /// Per-source envelope peaks, each with its frequency, height and trial.
     pub peak_by_source: SourcePeaks,
     /// Median over trials of the RMS total torque, µN·m.
     pub rms_total_median_unm: f64,
@@ -44,15 +49,42 @@ pub struct Summary {
     pub dominant_source_by_harmonic: DominantSources,
 }
 
-/// Peak (frequency, height) of each source's envelope.
+/// The peak of one source's envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SourcePeak {
+    /// Frequency of the peak, Hz.
+    pub frequency_hz: f64,
+    /// The peak over the mean orbital frequency.
+    pub harmonic: f64,
+    /// Height, µN·m/√Hz (study normalisation, [`ASD_UNITS`]).
+    pub asd_study_unm_per_rthz: f64,
+    /// The trial whose spectrum makes it.
+    pub trial: u64,
+}
+
+/// The peak of each source's envelope.
 #[derive(Debug, Clone, Serialize)]
 pub struct SourcePeaks {
     /// Gravity gradient.
-    pub gravity_gradient: (f64, f64),
+    pub gravity_gradient: SourcePeak,
     /// Drag.
-    pub drag: (f64, f64),
+    pub drag: SourcePeak,
     /// Solar pressure.
-    pub solar: (f64, f64),
+    pub solar: SourcePeak,
+}
+
+/// The peak of `env` (the max over trials of `pick`) and the trial that makes it.
+fn peak_of(env: &Spectrum, trials: &[TrialResult], pick: impl Fn(&TrialResult) -> &Spectrum, f_orb: f64) -> SourcePeak {
+    let (frequency_hz, asd) = env.peak();
+    let bin = (frequency_hz / env.df_hz).round() as usize - 1;
+    // The envelope resamples each trial onto its grid: the same resampling
+    // finds the trial whose value is the envelope's at the peak bin.
+    let trial = trials
+        .iter()
+        .map(|t| (t.setup.index, pick(t).resample(env.df_hz, env.asd.len()).asd[bin]))
+        .fold((0, f64::NEG_INFINITY), |best, (i, v)| if v > best.1 { (i, v) } else { best })
+        .0;
+    SourcePeak { frequency_hz, harmonic: frequency_hz / f_orb, asd_study_unm_per_rthz: asd, trial }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -69,7 +101,8 @@ impl Summary {
     /// Summarise trials and envelopes.
     pub fn from_results(opts: &CampaignOptions, trials: &[TrialResult], env: &Envelopes) -> Self {
         let f_orb = trials.iter().map(|t| t.orbital_frequency_hz).sum::<f64>() / trials.len() as f64;
-        let (f_peak, a_peak) = env.total.peak();
+        let total = peak_of(&env.total, trials, |t| &t.spectra.total, f_orb);
+        let (f_peak, a_peak) = (total.frequency_hz, total.asd_study_unm_per_rthz);
         Self {
             trials: opts.trials,
             seed: opts.seed,
@@ -80,19 +113,80 @@ impl Summary {
             peak_frequency_hz: f_peak,
             peak_harmonic: f_peak / f_orb,
             peak_asd_unm_per_rthz: a_peak,
+            peak_trial: total.trial,
             band_fraction_0p1_to_10_mhz: env.total.band_fraction(BAND_LO_HZ, BAND_HI_HZ),
             band_fraction_trial_median: median(
                 trials.iter().map(|t| t.spectra.total.band_fraction(BAND_LO_HZ, BAND_HI_HZ)).collect(),
             ),
             peak_by_source: SourcePeaks {
-                gravity_gradient: env.gravity_gradient.peak(),
-                drag: env.drag.peak(),
-                solar: env.solar.peak(),
+                gravity_gradient: peak_of(&env.gravity_gradient, trials, |t| &t.spectra.gravity_gradient, f_orb),
+                drag: peak_of(&env.drag, trials, |t| &t.spectra.drag, f_orb),
+                solar: peak_of(&env.solar, trials, |t| &t.spectra.solar, f_orb),
             },
             rms_total_median_unm: median(trials.iter().map(|t| t.rms_total_nm * 1e6).collect()),
             study_check: StudyCheck::of(&env.total, f_orb),
             dominant_source_by_harmonic: DominantSources::of(env, f_orb),
         }
+    }
+}
+
+impl Summary {
+    /// The human summary, every number with its unit.
+    pub fn text(&self) -> String {
+        let mut t = String::new();
+        let w = &mut t;
+        let _ = writeln!(
+            w,
+            "disturbance spectrum: {} trials, seed {}, {} orbital periods each, sampled at {} Hz",
+            self.trials, self.seed, self.periods, self.sample_rate_hz
+        );
+        let _ = writeln!(w, "  ASD units                {}", self.asd_units);
+        let _ = writeln!(w, "  mean orbital frequency   {:.4e} Hz (period {:.1} min)", self.orbital_frequency_hz, 1.0 / self.orbital_frequency_hz / 60.0);
+        let _ = writeln!(
+            w,
+            "  envelope peak            {:.4e} Hz ({:.2} × f_orb), {:.3} µN·m/√Hz, from trial {}",
+            self.peak_frequency_hz, self.peak_harmonic, self.peak_asd_unm_per_rthz, self.peak_trial
+        );
+        let p = &self.peak_by_source;
+        for (name, s) in [("gravity gradient", &p.gravity_gradient), ("drag", &p.drag), ("solar pressure", &p.solar)] {
+            let _ = writeln!(
+                w,
+                "  peak, {name:<18} {:.4e} Hz ({:.2} × f_orb), {:.3} µN·m/√Hz, from trial {}",
+                s.frequency_hz, s.harmonic, s.asd_study_unm_per_rthz, s.trial
+            );
+        }
+        let _ = writeln!(
+            w,
+            "  energy in 0.1–10 mHz     {:.1} % (envelope), {:.1} % (median trial)",
+            100.0 * self.band_fraction_0p1_to_10_mhz,
+            100.0 * self.band_fraction_trial_median
+        );
+        let _ = writeln!(w, "  median RMS torque        {:.4} µN·m (mean removed)", self.rms_total_median_unm);
+        let c = &self.study_check;
+        let _ = writeln!(
+            w,
+            "  study check              {}: peak {:.3} × f_orb ({} f_orb ± {:.0} %: {}), band fraction {:.4} (≥ {})",
+            if c.passed { "pass" } else { "FAIL" },
+            c.peak_to_orbital_ratio,
+            c.nearest_harmonic,
+            100.0 * super::HARMONIC_TOLERANCE,
+            if c.peak_on_f_orb_or_2f_orb { "yes" } else { "no" },
+            c.band_fraction_0p1_to_10_mhz,
+            c.band_fraction_min
+        );
+        for h in &self.dominant_source_by_harmonic.harmonics {
+            let a = &h.asd_study_unm_per_rthz;
+            let _ = writeln!(
+                w,
+                "  {} f_orb dominant         {:<16} (gravity gradient {:.3}, drag {:.3}, solar {:.3} µN·m/√Hz)",
+                h.harmonic,
+                h.dominant.label(),
+                a.gravity_gradient,
+                a.drag,
+                a.solar
+            );
+        }
+        t
     }
 }
 
@@ -130,10 +224,12 @@ fn spectrum_csv(rows: &[SpectrumRow], out: &OutputDir) -> Result<Vec<u8>, Output
 /// One row of trials.csv.
 #[derive(Debug, Clone, Serialize)]
 pub struct TrialRow {
-    /// Trial index (rerun alone with the same seed).
+    /// Trial index (its generator is stream `trial` of the campaign seed).
     pub trial: u64,
-    /// Semi-major axis altitude, km.
-    pub altitude_km: f64,
+    /// Semi-major axis minus the Earth's radius, km.
+    pub semi_major_axis_altitude_km: f64,
+    /// Perigee altitude a(1 − e) minus the Earth's radius, km.
+    pub perigee_altitude_km: f64,
     /// Eccentricity.
     pub eccentricity: f64,
     /// Inclination, degrees.
@@ -164,7 +260,8 @@ fn trial_row(t: &TrialResult) -> TrialRow {
     let (f, a) = t.spectra.total.peak();
     TrialRow {
         trial: t.setup.index,
-        altitude_km: (t.setup.elements.semi_major_axis_m - finepoint_plant::constants::R_EARTH_M) / 1e3,
+        semi_major_axis_altitude_km: (t.setup.elements.semi_major_axis_m - R_EARTH_M) / 1e3,
+        perigee_altitude_km: (t.setup.elements.semi_major_axis_m * (1.0 - t.setup.elements.eccentricity) - R_EARTH_M) / 1e3,
         eccentricity: t.setup.elements.eccentricity,
         inclination_deg: t.setup.elements.inclination_rad.to_degrees(),
         epoch_jd: t.setup.epoch.jd_utc(),

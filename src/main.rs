@@ -7,10 +7,10 @@ use finepoint_plant::orbit::OrbitDispersion;
 use finepoint_runtime::commands::{
     bench_mpc, campaign, clean, disturbances, replay, run, scenario, sensing, CommandError, EXIT_SIGINT, EXIT_SIGTERM,
 };
-use finepoint_runtime::scenario::{parse_overrides, Override};
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::nodes::NodeError;
 use finepoint_runtime::process::{run_child, watch_signals, ChildError, Role, StopSignals};
+use finepoint_runtime::scenario::{parse_overrides, Override};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
 use finepoint_runtime::transport::ipc::WaitStrategy;
 use std::path::PathBuf;
@@ -401,7 +401,9 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             }
             if matches!(a.transport, TransportArg::Inproc) {
                 if a.spin_us != 0 {
-                    return Err(usage("`--spin-us` only applies with `--transport ipc` (inproc threads block on channels)".into()));
+                    return Err(usage(
+                        "`--spin-us` only applies with `--transport ipc` (inproc threads block on channels)".into(),
+                    ));
                 }
                 if a.pin.is_some() {
                     return Err(usage("`--pin` only applies with `--transport ipc` (it pins the three processes)".into()));

@@ -17,8 +17,13 @@ fn peaks_name_their_trial_and_trials_carry_both_altitudes() {
     let mut rows = csv::Reader::from_path(dir.path().join("trials.csv")).unwrap();
     let head = rows.headers().unwrap().clone();
     let col = |name: &str| head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no {name} in {head:?}"));
-    let (sma, perigee, ecc, trial, peak) =
-        (col("semi_major_axis_altitude_km"), col("perigee_altitude_km"), col("eccentricity"), col("trial"), col("peak_asd_unm_per_rthz"));
+    let (sma, perigee, ecc, trial, peak) = (
+        col("semi_major_axis_altitude_km"),
+        col("perigee_altitude_km"),
+        col("eccentricity"),
+        col("trial"),
+        col("peak_asd_unm_per_rthz"),
+    );
     let r_earth_km = 6378.1363;
     let mut peaks = Vec::new();
     for r in rows.records() {
@@ -45,7 +50,8 @@ fn peaks_name_their_trial_and_trials_carry_both_altitudes() {
         let h = p["frequency_hz"].as_f64().unwrap() / s["orbital_frequency_hz"].as_f64().unwrap();
         assert!((p["harmonic"].as_f64().unwrap() - h).abs() < 1e-12);
     }
-    let peak_lines: Vec<&str> = text.lines().filter(|l| l.trim_start().starts_with("peak,") || l.contains("envelope peak")).collect();
+    let peak_lines: Vec<&str> =
+        text.lines().filter(|l| l.trim_start().starts_with("peak,") || l.contains("envelope peak")).collect();
     assert_eq!(peak_lines.len(), 4, "{text}");
     for line in peak_lines {
         assert!(line.contains(" Hz (") && line.contains("µN·m/√Hz"), "no unit: {line}");

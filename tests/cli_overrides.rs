@@ -28,7 +28,8 @@ fn an_override_is_the_same_as_editing_the_file_and_is_recorded() {
     let dir = tempfile::tempdir().unwrap();
     let src = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/paper-demo.toml")).unwrap();
     let edited = dir.path().join("edited.toml");
-    std::fs::write(&edited, src.replace("duration_s = 600.0", "duration_s = 20.0").replace("horizon = 20", "horizon = 10")).unwrap();
+    std::fs::write(&edited, src.replace("duration_s = 600.0", "duration_s = 20.0").replace("horizon = 20", "horizon = 10"))
+        .unwrap();
     let by_file = run_json(&[edited.to_str().unwrap()], &dir.path().join("a"));
     let log = dir.path().join("set.fplog");
     let by_set = run_json(
@@ -81,7 +82,12 @@ fn bad_overrides_and_bad_values_are_named_once_with_their_unit() {
             "orbit.semi_major_axis_km",
             vec!["= 420 ", "6798.1"],
         ),
-        (vec!["run", typo.to_str().unwrap()], format!(":{}:1:", line_of("period_s")), "clock.period_s", vec!["invalid type", "in s)"]),
+        (
+            vec!["run", typo.to_str().unwrap()],
+            format!(":{}:1:", line_of("period_s")),
+            "clock.period_s",
+            vec!["invalid type", "in s)"],
+        ),
         (
             vec!["run", "configs/paper-demo.toml", "--set", "clock.period_s=100"],
             "(--set clock.period_s=100)".into(),
@@ -127,13 +133,8 @@ fn bad_overrides_and_bad_values_are_named_once_with_their_unit() {
 #[test]
 fn an_implausible_value_is_warned_about_with_what_was_meant() {
     let dir = tempfile::tempdir().unwrap();
-    let o = finepoint(&[
-        "scenario",
-        "--resolve",
-        "configs/fine-guidance-85mm.toml",
-        "--set",
-        "telescope.noise.aperture_mm=0.085",
-    ]);
+    let o =
+        finepoint(&["scenario", "--resolve", "configs/fine-guidance-85mm.toml", "--set", "telescope.noise.aperture_mm=0.085"]);
     let t = String::from_utf8_lossy(&o.stderr).into_owned();
     assert!(o.status.success(), "{t}");
     assert!(t.contains("warning:") && t.contains("telescope.noise.aperture_mm") && t.contains("write 85"), "{t}");

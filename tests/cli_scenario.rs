@@ -52,7 +52,10 @@ fn readme_maps_every_section_to_its_type_and_help_names_every_status() {
     let help = String::from_utf8_lossy(&o.stdout).into_owned();
     for code in 0..=5 {
         let name = finepoint_msgs::status::name(code);
-        assert!(help.lines().any(|l| l.trim_start().starts_with(&format!("{code} {name} "))), "no status {code} {name} in:\n{help}");
+        assert!(
+            help.lines().any(|l| l.trim_start().starts_with(&format!("{code} {name} "))),
+            "no status {code} {name} in:\n{help}"
+        );
     }
     assert!(help.contains("15 for the full 15-state MEKF, 3 for attitude"), "{help}");
 }

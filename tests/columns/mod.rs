@@ -46,6 +46,9 @@ pub fn assert_documented(file: &str, written: &[String]) {
     let doc = documented(file);
     let missing: Vec<_> = written.iter().filter(|c| !doc.contains(c)).collect();
     let stale: Vec<_> = doc.iter().filter(|c| !written.contains(c)).collect();
-    assert!(missing.is_empty() && stale.is_empty(), "{file}: undocumented columns {missing:?}, documented but not written {stale:?}");
+    assert!(
+        missing.is_empty() && stale.is_empty(),
+        "{file}: undocumented columns {missing:?}, documented but not written {stale:?}"
+    );
     assert_eq!(doc, written, "{file}: the README's order differs from the file's");
 }

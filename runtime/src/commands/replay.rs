@@ -39,7 +39,8 @@ pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
         ),
         None => format!("  largest {kind} difference: none among the floating-point fields\n"),
     };
-    let mut out = String::from("  (\"was\" = recorded in the log; \"is now\" = what this build computes from the same recorded inputs)\n");
+    let mut out =
+        String::from("  (\"was\" = recorded in the log; \"is now\" = what this build computes from the same recorded inputs)\n");
     out.push_str(&format!(
         "  {} field values differ ({} of them integers: counters, flags, status codes) on {} of {} ticks\n",
         s.fields, s.integer_fields, s.ticks, ticks

@@ -141,7 +141,12 @@ impl Summary {
             self.trials, self.seed, self.periods, self.sample_rate_hz
         );
         let _ = writeln!(w, "  ASD units                {}", self.asd_units);
-        let _ = writeln!(w, "  mean orbital frequency   {:.4e} Hz (period {:.1} min)", self.orbital_frequency_hz, 1.0 / self.orbital_frequency_hz / 60.0);
+        let _ = writeln!(
+            w,
+            "  mean orbital frequency   {:.4e} Hz (period {:.1} min)",
+            self.orbital_frequency_hz,
+            1.0 / self.orbital_frequency_hz / 60.0
+        );
         let _ = writeln!(
             w,
             "  envelope peak            {:.4e} Hz ({:.2} × f_orb), {:.3} µN·m/√Hz, from trial {}",

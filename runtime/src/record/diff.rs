@@ -129,7 +129,8 @@ impl DiffSummary {
                     self.integer_fields += 1;
                     continue;
                 }
-                let (o, n) = (f64::from_le_bytes(x.try_into().expect("8 bytes")), f64::from_le_bytes(y.try_into().expect("8 bytes")));
+                let (o, n) =
+                    (f64::from_le_bytes(x.try_into().expect("8 bytes")), f64::from_le_bytes(y.try_into().expect("8 bytes")));
                 let field = || if f.count == 1 { f.name.to_string() } else { format!("{}[{i}]", f.name) };
                 let abs = (n - o).abs();
                 let extreme = |size| Extreme { size, tick, channel, field: field(), old: o, new: n };

@@ -224,7 +224,10 @@ fn orbit_error(e: ConfigError, o: &OrbitConfig) -> ConfigError {
     let a = o.semi_major_axis_km;
     let r_earth_km = finepoint_plant::constants::R_EARTH_M / 1e3;
     let hint = if a < r_earth_km {
-        format!("; {a} km is inside the Earth: if it is an altitude, write {:.1} (Earth radius {r_earth_km} km + {a} km)", r_earth_km + a)
+        format!(
+            "; {a} km is inside the Earth: if it is an altitude, write {:.1} (Earth radius {r_earth_km} km + {a} km)",
+            r_earth_km + a
+        )
     } else {
         String::new()
     };

@@ -72,8 +72,11 @@ pub fn parse_scenario(text: &str, path: &Path) -> Result<Scenario, ScenarioError
 
 /// The file's TOML with `overrides` applied (what is deserialised).
 pub fn resolve_table(text: &str, path: &Path, overrides: &[Override]) -> Result<toml::Table, ScenarioError> {
-    let mut table: toml::Table = toml::from_str(text)
-        .map_err(|e| ScenarioError::Parse { path: path.to_path_buf(), at: String::new(), message: e.to_string().trim_end().to_string() })?;
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+        path: path.to_path_buf(),
+        at: String::new(),
+        message: e.to_string().trim_end().to_string(),
+    })?;
     apply_overrides(&mut table, overrides).map_err(ScenarioError::Override)?;
     if !overrides.is_empty() {
         let mut recorded: Vec<toml::Value> = match table.get("overrides") {
@@ -110,7 +113,11 @@ pub fn parse_scenario_with(text: &str, path: &Path, overrides: &[Override]) -> R
                     message: format!("`{key}`: {}{unit}", e.message().trim_end()),
                 }
             }
-            None => ScenarioError::Parse { path: path.to_path_buf(), at: String::new(), message: e.to_string().trim_end().to_string() },
+            None => ScenarioError::Parse {
+                path: path.to_path_buf(),
+                at: String::new(),
+                message: e.to_string().trim_end().to_string(),
+            },
         }
     })?;
     scenario.validate().map_err(|mut source| {

@@ -76,11 +76,7 @@ pub fn apply_overrides(doc: &mut toml::Table, overrides: &[Override]) -> Result<
             table = match entry {
                 toml::Value::Table(t) => t,
                 other => {
-                    return Err(format!(
-                        "`--set {o}`: `{}` is a {}, not a section",
-                        o.path[..=depth].join("."),
-                        other.type_str()
-                    ))
+                    return Err(format!("`--set {o}`: `{}` is a {}, not a section", o.path[..=depth].join("."), other.type_str()))
                 }
             };
         }

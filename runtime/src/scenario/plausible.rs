@@ -57,7 +57,10 @@ pub fn warnings(scn: &Scenario) -> Vec<Warning> {
         warn(
             &mut out,
             "telescope.outlier_arcsec",
-            format!("= {outlier}″ is a displacement within the noise, not an outlier; if {outlier} is in arcmin write {}", outlier * 60.0),
+            format!(
+                "= {outlier}″ is a displacement within the noise, not an outlier; if {outlier} is in arcmin write {}",
+                outlier * 60.0
+            ),
         );
     }
     let fov = scn.telescope.fov_half_angle_deg;
@@ -77,7 +80,11 @@ pub fn warnings(scn: &Scenario) -> Vec<Warning> {
     }
     if scn.sensing_budget.wavelength_nm < 100.0 {
         let w = scn.sensing_budget.wavelength_nm;
-        warn(&mut out, "sensing_budget.wavelength_nm", format!("= {w} nm is far ultraviolet; if {w} is in µm write {}", w * 1000.0));
+        warn(
+            &mut out,
+            "sensing_budget.wavelength_nm",
+            format!("= {w} nm is far ultraviolet; if {w} is in µm write {}", w * 1000.0),
+        );
     }
     out
 }

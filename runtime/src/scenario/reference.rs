@@ -218,18 +218,13 @@ pub fn annotated_toml(scn: &Scenario, heading: &str) -> String {
             (Some(v), Presence::Required(_)) => out.push_str(&format!("# {}{unit} (required)\n{name} = {v}\n", d.doc)),
             (Some(v), _) => out.push_str(&format!("# {}{unit}\n{name} = {v}\n", d.doc)),
             (None, Presence::Optional(ex)) => out.push_str(&format!("# {}{unit} (optional)\n# {name} = {ex}\n", d.doc)),
-            (None, Presence::Variant(table)) => {
-                out.push_str(&format!("# {label}{unit}: {} (e.g. {name} = {table})\n", d.doc))
-            }
+            (None, Presence::Variant(table)) => out.push_str(&format!("# {label}{unit}: {} (e.g. {name} = {table})\n", d.doc)),
             (None, _) => out.push_str(&format!("# {label}{unit}: {} (not set)\n", d.doc)),
         }
         // Write an inline table once, after the docs of its last key.
         if inner.is_some() {
-            let last_of_table = KEYS
-                .iter()
-                .rev()
-                .find(|e| e.key.starts_with(&format!("{sec}.{name}.")))
-                .is_some_and(|e| e.key == d.key);
+            let last_of_table =
+                KEYS.iter().rev().find(|e| e.key.starts_with(&format!("{sec}.{name}."))).is_some_and(|e| e.key == d.key);
             if last_of_table {
                 if let Some(v) = current {
                     out.push_str(&format!("{name} = {v}\n"));

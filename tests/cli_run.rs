@@ -103,7 +103,7 @@ fn bad_scenarios_name_file_and_key() {
         (base.replace("[clock]", "[clock]\nbogus_key = 3"), "bogus_key"),
         (base.replace("epoch = \"2020-05-01T01:00:00Z\"", "epoch = \"2020-13-01T01:00:00Z\""), "epoch"),
         (base.replace("sigma_arcsec = 0.5", "sigma_arcsec = nan"), "sigma_arcsec"),
-        (base.replace("semi_major_axis_km = 6795.0", "semi_major_axis_km = 6000.0"), "orbit.semi_major_axis_m"),
+        (base.replace("semi_major_axis_km = 6795.0", "semi_major_axis_km = 6000.0"), "orbit.semi_major_axis_km` = 6000"),
     ] {
         let path = dir.path().join("bad.toml");
         std::fs::write(&path, &edit).unwrap();

@@ -171,14 +171,15 @@ mod tests {
         let base = [1e-4, -2e-4, 0.0];
         s.add(0, "command", &command(0, base, 0), &command(0, base, 0));
         assert!(s.identical());
-        // Tick 1: one field off by 1e-16 relative; tick 2: two fields, one by 1e-6 absolute from 0.
+        // Tick 1: one field off by 1e-12 relative; tick 2: one field 1.5× (relative 0.5,
+        // absolute 1e-4), one from 0 to 1e-3 (the largest absolute, no relative).
         s.add(1, "command", &command(1, base, 0), &command(1, [1e-4 * (1.0 + 1e-12), -2e-4, 0.0], 0));
-        s.add(2, "command", &command(2, base, 0), &command(2, [1e-4, -2e-4 * 1.5, 1e-6], 0));
+        s.add(2, "command", &command(2, base, 0), &command(2, [1e-4, -2e-4 * 1.5, 1e-3], 0));
         assert_eq!((s.ticks, s.fields, s.compared, s.integer_fields), (2, 3, 3, 0));
         assert_eq!(s.first.as_ref().map(|d| (d.tick, d.field.as_str())), Some((1, "torque_b_nm[0]")));
         let abs = s.max_abs.as_ref().unwrap();
         assert_eq!((abs.tick, abs.field.as_str()), (2, "torque_b_nm[2]"));
-        assert!((abs.size - 1e-6).abs() < 1e-18);
+        assert!((abs.size - 1e-3).abs() < 1e-15);
         let rel = s.max_rel.as_ref().unwrap();
         assert_eq!((rel.tick, rel.field.as_str()), (2, "torque_b_nm[1]"));
         assert!((rel.size - 0.5).abs() < 1e-12);

@@ -29,7 +29,10 @@ impl Override {
         let (key, text) = arg.split_once('=').ok_or_else(usage)?;
         let (key, text) = (key.trim(), text.trim());
         let path: Vec<String> = key.split('.').map(|s| s.trim().to_string()).collect();
-        if text.is_empty() || path.iter().any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')) {
+        if text.is_empty()
+            || text.contains(['\n', '\r'])
+            || path.iter().any(|p| p.is_empty() || !p.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
+        {
             return Err(usage());
         }
         let value = parse_value(text).ok_or_else(|| format!("`--set {arg}`: `{text}` is not a TOML value"))?;
@@ -99,7 +102,7 @@ mod tests {
         let arr = Override::parse("initial.rate_arcsec_s=[0.0, 0.0, 0.0]").unwrap();
         assert_eq!(arr.value.as_array().map(Vec::len), Some(3));
         assert_eq!(arr.to_string(), "initial.rate_arcsec_s=[0.0, 0.0, 0.0]");
-        for bad in ["horizon", "controller.horizon=", ".x=1", "a..b=1", "a.b=[1,"] {
+        for bad in ["horizon", "controller.horizon=", ".x=1", "a..b=1", "a.b=[1,", "a.b=1\nname = 'x'"] {
             assert!(Override::parse(bad).is_err(), "{bad}");
         }
     }

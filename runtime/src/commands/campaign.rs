@@ -46,6 +46,8 @@ pub struct CampaignRequest {
     /// Set by SIGINT/SIGTERM: no new trial starts, running ones stop, the
     /// finished ones are written.
     pub stop: Option<std::sync::Arc<AtomicBool>>,
+    /// `--set` overrides of the base scenario.
+    pub overrides: Vec<crate::scenario::Override>,
 }
 
 /// Parse `--shard i/n`.
@@ -184,7 +186,7 @@ fn print_summary(s: &CampaignSummary, work: &Work) {
 
 /// Run the campaign (or its shard, or one trial); `Ok(false)` when a trial failed.
 pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
-    let plan = Plan::load(&r.file, r.trials)?;
+    let plan = Plan::load_with(&r.file, r.trials, &r.overrides)?;
     let stop = r.stop.as_deref();
     let total = plan.trials();
     let root = r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("campaign-{}", plan.file.name)));

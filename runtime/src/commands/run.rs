@@ -7,7 +7,7 @@ use crate::run_report::{
     controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, Processes, RunStats, RunSummary, TickMetrics,
     TrajectoryWriter,
 };
-use crate::scenario::{load_scenario, ApplyCommand, Scenario};
+use crate::scenario::{load_scenario_with, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
 use crate::scheduler::{run_inproc, run_ipc, Mode, RunError, TickRecord};
 use finepoint_controller::ControllerKind;
@@ -30,6 +30,8 @@ pub struct RunRequest {
     pub record: Option<PathBuf>,
     /// Set by SIGINT/SIGTERM (the iceoryx2 transport carries its own in its options).
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+    /// `--set` overrides applied to the scenario file.
+    pub overrides: Vec<crate::scenario::Override>,
 }
 
 /// What a finished tick goes to besides the running statistics (the log
@@ -232,6 +234,7 @@ fn summarise_run(
     summary.mpc.accept_almost_solved = scn.controller.accept_almost_solved;
     summary.sensors = sensors_summary(scn).map_err(|e| CommandError::Usage(format!("scenario {:?}: {e}", scn.name)))?;
     summary.controller_law = controller_law(scn);
+    summary.overrides = scn.overrides().to_vec();
     summary.mode = if matches!(mode, Mode::Paced { .. }) { "paced" } else { "lockstep" }.to_string();
     summary.processes = processes;
     summary.placement = placement;
@@ -250,6 +253,9 @@ fn print_summary(s: &RunSummary) {
     };
     println!("{} — {} ticks, {}, {} mode, seed {} — {}", s.scenario, s.ticks, s.controller_law, s.mode, s.seed, s.status);
     println!("  transport                 {transport}");
+    if !s.overrides.is_empty() {
+        println!("  overrides (--set)         {}", s.overrides.join("  "));
+    }
     let t = &s.sensors.telescope;
     let origin = match (t.aperture_mm, t.mag_v, t.rate_hz) {
         (Some(d), Some(m), Some(r)) => format!("from the sensing budget: {d} mm aperture, m_V {m}, {r} Hz = 1/clock.period_s"),
@@ -422,7 +428,7 @@ impl RunFiles {
 
 /// Load, run, write trajectory.csv, pointing.svg, summary.json, latency.{hgrm,svg}, print.
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
-    let scn = load_scenario(&r.scenario)?;
+    let scn = load_scenario_with(&r.scenario, &r.overrides)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
     let mut files = RunFiles::create(out, r.record.as_deref(), &scn, r.transport.name(), r.mode)?;
     let (o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;

@@ -98,6 +98,8 @@ pub struct RunSummary {
     pub scenario: String,
     /// Seed.
     pub seed: u64,
+    /// The `--set section.key=value` overrides the scenario was resolved with, in order.
+    pub overrides: Vec<String>,
     /// Transport used.
     pub transport: String,
     /// Ticks run.
@@ -231,6 +233,7 @@ impl RunSummary {
             tick_reached: stats.ticks,
             scenario: scenario.to_string(),
             seed,
+            overrides: Vec::new(),
             transport: transport.to_string(),
             ticks: stats.ticks,
             controller: controller.to_string(),

@@ -1,6 +1,7 @@
-//! Every CSV column `log --csv` and `disturbances` write is documented in
-//! the README (unit and meaning), checked against the headers actually
-//! written. The mechanism (tests/columns) takes any other CSV file too.
+//! Every CSV column finepoint writes (run's trajectory.csv, `log --csv`,
+//! `disturbances`, campaign summary.csv, `bench mpc`, the `sensing` sweeps)
+//! is documented in the README (unit and meaning), checked against the
+//! headers actually written.
 
 mod columns;
 
@@ -11,7 +12,7 @@ fn finepoint(args: &[&str]) -> Output {
 }
 
 #[test]
-fn log_csv_and_disturbance_columns_are_documented() {
+fn every_csv_column_written_is_documented() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("csv");
     let o = finepoint(&["log", "tests/golden/paper-demo-60.fplog", "--csv", csv.to_str().unwrap()]);
@@ -19,7 +20,34 @@ fn log_csv_and_disturbance_columns_are_documented() {
     let d = dir.path().join("dist");
     let o = finepoint(&["disturbances", "--trials", "2", "--periods", "1", "--out", d.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let run = dir.path().join("run");
+    let o = finepoint(&["run", "tests/golden/paper-demo-60.toml", "--transport", "inproc", "--out", run.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let sens = dir.path().join("sensing");
+    let o = finepoint(&["sensing", "--rate-sweep", "--grasp-sweep", "--out", sens.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bench = dir.path().join("bench");
+    let o = finepoint(&["bench", "mpc", "--horizons", "10", "--ticks", "20", "--out", bench.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let camp = dir.path().join("campaign");
+    let file = dir.path().join("c.toml");
+    let base = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/lqr-baseline.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "name = \"c\"\nseed = 1\nscenario = \"{}\"\ntrials_per_level = 1\nwarmup_s = 0.0\nmeasure_s = 5.0\n",
+            base.display()
+        ),
+    )
+    .unwrap();
+    let o = finepoint(&["campaign", file.to_str().unwrap(), "--out", camp.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for (file, path) in [
+        ("trajectory.csv", run.join("trajectory.csv")),
+        ("summary.csv", camp.join("summary.csv")),
+        ("bench_mpc.csv", bench.join("bench_mpc.csv")),
+        ("rate_sweep.csv", sens.join("rate_sweep.csv")),
+        ("grasp_sweep.csv", sens.join("grasp_sweep.csv")),
         ("sensors.csv", csv.join("sensors.csv")),
         ("estimate.csv", csv.join("estimate.csv")),
         ("command.csv", csv.join("command.csv")),

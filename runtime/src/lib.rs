@@ -27,4 +27,5 @@ pub mod scheduler;
 pub mod seeds;
 pub mod sensing_report;
 pub mod spectrum;
+pub mod time_chart;
 pub mod transport;

@@ -97,7 +97,7 @@ type SvgArea<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 type SvgResult = Result<(), DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>>;
 
 /// Draw into an SVG string of `size` pixels and write it atomically as `name`.
-fn render_svg(
+pub(crate) fn render_svg(
     out: &OutputDir,
     name: &str,
     size: (u32, u32),
@@ -113,20 +113,45 @@ fn render_svg(
     out.write_bytes(name, svg.as_bytes())
 }
 
-fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub(crate) fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite() && *v > 0.0)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
     (lo.is_finite() && hi.is_finite()).then(|| if lo == hi { (lo / 2.0, hi * 2.0) } else { (lo, hi) })
 }
 
+/// Which corner of the plot a chart's legend sits in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendCorner {
+    /// Upper right (the default).
+    UpperRight,
+    /// Upper left: for curves whose interesting part is on the right (tails).
+    UpperLeft,
+}
+
 impl LogLogChart {
     /// Render to `name` (SVG) inside `out`.
     pub fn write(&self, out: &OutputDir, name: &str) -> Result<PathBuf, OutputError> {
-        render_svg(out, name, (960, 620), |root| self.draw(root))
+        render_svg(out, name, (960, 620), |root| self.draw(root, LegendCorner::UpperRight))
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    /// Render `panels` stacked top to bottom into one SVG `name`, each with
+    /// its legend in the corner given.
+    pub fn write_stacked(panels: &[(&LogLogChart, LegendCorner)], out: &OutputDir, name: &str) -> Result<PathBuf, OutputError> {
+        let n = panels.len().max(1) as u32;
+        render_svg(out, name, (960, 460 * n), |root| {
+            for (area, (chart, corner)) in root.split_evenly((panels.len().max(1), 1)).iter().zip(panels) {
+                chart.draw(area, *corner)?;
+            }
+            Ok(())
+        })
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        corner: LegendCorner,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         root.fill(&WHITE)?;
         let xs = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(self.vlines.iter().map(|l| l.at));
         let ys = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(self.hlines.iter().map(|l| l.at));
@@ -157,9 +182,10 @@ impl LogLogChart {
         }
         for l in &self.hlines {
             chart.draw_series(DashedLineSeries::new(vec![(x0, l.at), (x1, l.at)], 6, 4, BLACK.stroke_width(1)))?;
+            // Three quarters across (log x): clear of an upper-left legend.
             chart.draw_series(std::iter::once(Text::new(
                 l.label.clone(),
-                (x0 * 1.05, l.at * 1.1),
+                (x0 * (x1 / x0).powf(0.75), l.at * 1.1),
                 ("sans-serif", 13).into_font(),
             )))?;
         }
@@ -177,7 +203,10 @@ impl LogLogChart {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(match corner {
+                LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
+                LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            })
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;

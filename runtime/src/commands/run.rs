@@ -2,14 +2,16 @@
 
 use super::CommandError;
 use crate::output::OutputDir;
+use crate::plot::RefLine;
 use crate::record::{LogHeader, LogWriter};
 use crate::run_report::{
-    controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, Processes, RunStats, RunSummary, TickMetrics,
-    TrajectoryWriter,
+    controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, LosTrace, Processes, RunStats, RunSummary,
+    TickMetrics, TrajectoryWriter,
 };
 use crate::scenario::{load_scenario_with, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
 use crate::scheduler::{run_inproc, run_ipc, Mode, RunError, TickRecord};
+use crate::time_chart::TimeChart;
 use finepoint_controller::ControllerKind;
 use std::path::PathBuf;
 
@@ -407,12 +409,17 @@ impl RunFiles {
     /// latency.{hgrm,svg} and summary.json; returns every path written.
     pub fn finish(self, o: &RunOutcome) -> Result<Vec<PathBuf>, CommandError> {
         let scn = &o.scenario;
-        let (csv, trace) = self.trajectory.finish()?;
+        let (csv, trace, los) = self.trajectory.finish()?;
         let latency = &o.stats.latency;
-        let title = format!("{}: line-of-sight error, {} ticks", scn.name, o.summary.ticks);
+        let p = &o.summary.pointing;
+        let title = format!(
+            "{}: LOS error, {} ticks — RMS {:.3}″, after {} s {:.3}″",
+            scn.name, o.summary.ticks, o.summary.rms_los_arcsec, p.settled_after_s, p.rms_los_arcsec
+        );
         let mut written = vec![
             csv,
             trace.plot(&title, &self.out)?,
+            los_plot(&los, o, &self.out)?,
             latency.write_hgrm(&self.out, scn.clock.duration_s)?,
             latency.write_svg(&self.out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
             self.out.write_json("summary.json", &o.summary)?,
@@ -424,6 +431,31 @@ impl RunFiles {
         }
         Ok(written)
     }
+}
+
+/// los.svg: the LOS error against time, with the settling threshold, the
+/// start of the settled window and the settling time.
+fn los_plot(los: &LosTrace, o: &RunOutcome, out: &OutputDir) -> Result<PathBuf, CommandError> {
+    let p = &o.summary.pointing;
+    let mut vlines = vec![RefLine { at: p.settled_after_s, label: format!("settled window from {} s", p.settled_after_s) }];
+    if let Some(t) = p.settling_time_s {
+        vlines.push(RefLine { at: t, label: format!("settled at {t:.1} s") });
+    }
+    let span = match los.span() {
+        1 => String::new(),
+        n => format!(", each point the max of {n} ticks"),
+    };
+    Ok(TimeChart {
+        title: format!(
+            "{}: line-of-sight error — settled RMS {:.3}″, p99 {:.3}″, max {:.3}″{span}",
+            o.scenario.name, p.rms_los_arcsec, p.p99_los_arcsec, p.max_los_arcsec
+        ),
+        y_label: "LOS error [arcsec]".into(),
+        points: los.points().to_vec(),
+        hlines: vec![RefLine { at: p.settle_threshold_arcsec, label: format!("threshold {}″", p.settle_threshold_arcsec) }],
+        vlines,
+    }
+    .write(out, "los.svg")?)
 }
 
 /// Load, run, write trajectory.csv, pointing.svg, summary.json, latency.{hgrm,svg}, print.

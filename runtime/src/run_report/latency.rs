@@ -4,7 +4,7 @@
 //! HdrHistogram interchange log (latency.hgrm) and a percentile plot.
 
 use crate::output::{OutputDir, OutputError};
-use crate::plot::{LogLogChart, RefLine, Series, PALETTE};
+use crate::plot::{LegendCorner, LogLogChart, RefLine, Series, PALETTE};
 use crate::scheduler::TickRecord;
 use hdrhistogram::serialization::interval_log::{IntervalLogWriterBuilder, Tag};
 use hdrhistogram::serialization::V2DeflateSerializer;
@@ -186,41 +186,62 @@ impl Latency {
         out.write_bytes("latency.hgrm", &buf)
     }
 
-    /// latency.svg: latency against percentile (x = 1/(1−q)), deadline marked.
+    /// latency.svg: latency against percentile (x = 1/(1−q)), the deadline
+    /// marked, legends in the upper left (the tails are on the right); in
+    /// paced mode release jitter (and the overrun of late commands) in a
+    /// panel of its own below.
     pub fn write_svg(&self, out: &OutputDir, title: &str) -> Result<PathBuf, OutputError> {
-        let shown = [
-            "sensors_to_estimator",
-            "estimator_to_controller",
-            "controller_to_scheduler",
-            "controller_solve",
-            "end_to_end",
-            "release_jitter",
-        ];
-        let series = shown
-            .iter()
-            .enumerate()
-            .filter_map(|(i, name)| {
-                let h = self.histograms.get(name).filter(|h| !h.is_empty())?;
-                let points = (0..=40)
-                    .map(|j| 1.0 - 10f64.powf(-(j as f64) / 10.0))
-                    .map(|q| (1.0 / (1.0 - q).max(1e-4), h.value_at_quantile(q.min(0.9999)) as f64 / 1e3))
-                    .collect();
-                Some(Series { name: name.replace('_', " "), points, color: PALETTE[i % PALETTE.len()], dashed: false })
-            })
-            .collect();
+        let series = |names: &[&str]| -> Vec<Series> {
+            names
+                .iter()
+                .enumerate()
+                .filter_map(|(i, name)| {
+                    let h = self.histograms.get(name).filter(|h| !h.is_empty())?;
+                    let points = (0..=40)
+                        .map(|j| 1.0 - 10f64.powf(-(j as f64) / 10.0))
+                        .map(|q| (1.0 / (1.0 - q).max(1e-4), h.value_at_quantile(q.min(0.9999)) as f64 / 1e3))
+                        .collect();
+                    Some(Series { name: name.replace('_', " "), points, color: PALETTE[i % PALETTE.len()], dashed: false })
+                })
+                .collect()
+        };
         let hlines = if self.deadline.budget_ns > 0 {
             vec![RefLine { at: self.deadline.budget_ns as f64 / 1e3, label: "deadline".into() }]
         } else {
             vec![]
         };
-        LogLogChart {
+        let x_label = "1 / (1 − percentile)   (10 = p90, 100 = p99, 1000 = p99.9)".to_string();
+        let hops = LogLogChart {
             title: title.to_string(),
-            x_label: "1 / (1 − percentile)   (10 = p90, 100 = p99, 1000 = p99.9)".into(),
+            x_label: x_label.clone(),
             y_label: "latency [µs]".into(),
-            series,
+            series: series(&[
+                "sensors_to_estimator",
+                "estimator_to_controller",
+                "controller_to_scheduler",
+                "controller_solve",
+                "end_to_end",
+            ]),
+            vlines: vec![],
+            hlines: hlines.clone(),
+        };
+        let jitter = LogLogChart {
+            title: "tick release jitter (lateness of each release after its scheduled instant) and overrun of late commands"
+                .into(),
+            x_label,
+            y_label: "jitter, overrun [µs]".into(),
+            series: series(&["release_jitter", "overrun"]),
             vlines: vec![],
             hlines,
+        };
+        if self.paced && !jitter.series.is_empty() {
+            LogLogChart::write_stacked(
+                &[(&hops, LegendCorner::UpperLeft), (&jitter, LegendCorner::UpperLeft)],
+                out,
+                "latency.svg",
+            )
+        } else {
+            LogLogChart::write_stacked(&[(&hops, LegendCorner::UpperLeft)], out, "latency.svg")
         }
-        .write(out, "latency.svg")
     }
 }

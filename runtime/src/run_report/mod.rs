@@ -18,4 +18,4 @@ pub use summary::{
     FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
     SensorsSummary, SolveTimes, TelescopeSummary,
 };
-pub use trajectory::{PointingTrace, TrajectoryRow, TrajectoryWriter};
+pub use trajectory::{LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, MAX_LOS_POINTS, MAX_POINTING_POINTS};

@@ -188,29 +188,86 @@ impl PointingTrace {
     }
 }
 
-/// trajectory.csv written as the run goes, and the points of pointing.svg.
+/// The most points los.svg draws.
+pub const MAX_LOS_POINTS: usize = 4_000;
+
+/// The (t, LOS error) points of los.svg, kept as the run streams: each
+/// point is the largest error over its span of ticks, spans doubling when
+/// the points would exceed [`MAX_LOS_POINTS`] — peaks survive thinning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LosTrace {
+    points: Vec<(f64, f64)>,
+    span: u64,
+    in_span: u64,
+}
+
+impl Default for LosTrace {
+    fn default() -> Self {
+        Self { points: Vec::new(), span: 1, in_span: 0 }
+    }
+}
+
+impl LosTrace {
+    /// Offer the next tick's (t [s], LOS error [arcsec]).
+    pub fn push(&mut self, t_s: f64, los_arcsec: f64) {
+        if self.in_span > 0 {
+            let last = self.points.last_mut().expect("a span in progress has a point");
+            if !(last.1 >= los_arcsec) {
+                last.1 = los_arcsec;
+            }
+            self.in_span += 1;
+        } else {
+            if self.points.len() == MAX_LOS_POINTS {
+                // Every point is complete: merge neighbours (the earlier
+                // instant, the larger error) and double the span.
+                self.points = self.points.chunks(2).map(|c| (c[0].0, c.iter().map(|p| p.1).fold(f64::NAN, f64::max))).collect();
+                self.span *= 2;
+            }
+            self.points.push((t_s, los_arcsec));
+            self.in_span = 1;
+        }
+        if self.in_span >= self.span {
+            self.in_span = 0;
+        }
+    }
+
+    /// The kept points.
+    pub fn points(&self) -> &[(f64, f64)] {
+        &self.points
+    }
+
+    /// Ticks per point.
+    pub fn span(&self) -> u64 {
+        self.span
+    }
+}
+
+/// trajectory.csv written as the run goes, and the points of pointing.svg and los.svg.
 pub struct TrajectoryWriter {
     csv: CsvStream,
     /// The pointing plot's points.
     pub trace: PointingTrace,
+    /// The LOS-against-time plot's points.
+    pub los: LosTrace,
 }
 
 impl TrajectoryWriter {
     /// Start trajectory.csv in `out`.
     pub fn create(out: &OutputDir) -> Result<Self, OutputError> {
-        Ok(Self { csv: out.stream_csv("trajectory.csv")?, trace: PointingTrace::default() })
+        Ok(Self { csv: out.stream_csv("trajectory.csv")?, trace: PointingTrace::default(), los: LosTrace::default() })
     }
 
     /// Write one tick's row.
     pub fn push(&mut self, r: &TickRecord, m: &TickMetrics) -> Result<(), OutputError> {
         let row = TrajectoryRow::new(r, m);
         self.trace.push(row.los_yaw_arcsec, row.los_pitch_arcsec);
+        self.los.push(row.t_s, row.los_err_arcsec);
         self.csv.row(&row)
     }
 
-    /// Finish trajectory.csv (renamed into place); returns its path and the trace.
-    pub fn finish(self) -> Result<(PathBuf, PointingTrace), OutputError> {
-        Ok((self.csv.finish()?, self.trace))
+    /// Finish trajectory.csv (renamed into place); returns its path and the traces.
+    pub fn finish(self) -> Result<(PathBuf, PointingTrace, LosTrace), OutputError> {
+        Ok((self.csv.finish()?, self.trace, self.los))
     }
 }
 
@@ -233,6 +290,26 @@ mod tests {
         for (i, (k, _)) in trace.points().iter().enumerate() {
             assert_eq!(*k as u64, i as u64 * stride);
         }
+    }
+
+    #[test]
+    fn the_los_trace_keeps_every_peak_and_stays_bounded() {
+        let mut trace = LosTrace::default();
+        let n = 3 * MAX_LOS_POINTS as u64 + 5;
+        // A spike every 1 000 ticks on a floor of 1.
+        let los = |k: u64| if k % 1000 == 999 { 100.0 + k as f64 } else { 1.0 };
+        for k in 0..n {
+            trace.push(k as f64, los(k));
+        }
+        let pts = trace.points();
+        assert!(pts.len() <= MAX_LOS_POINTS && trace.span() == 4, "{} points, span {}", pts.len(), trace.span());
+        // Each point covers ticks [t, t + span): its value is their maximum.
+        for (t, v) in pts {
+            let k0 = *t as u64;
+            let want = (k0..(k0 + trace.span()).min(n)).map(los).fold(f64::NAN, f64::max);
+            assert_eq!(*v, want, "point at tick {k0}");
+        }
+        assert_eq!(pts.iter().filter(|p| p.1 > 50.0).count() as u64, n / 1000, "every spike survives");
     }
 
     #[test]

@@ -8,11 +8,11 @@
 mod config;
 mod flight_model;
 mod load;
-mod report;
 mod locate;
 mod overrides;
 mod plausible;
 pub mod reference;
+mod report;
 mod timing;
 mod true_spacecraft;
 
@@ -21,7 +21,7 @@ pub use flight_model::{streams as flight_model_streams, FlightModel, FlightModel
 pub use load::{load_scenario, load_scenario_with, parse_scenario, parse_scenario_with, resolve_table, ScenarioError};
 pub use locate::KeyMap;
 pub use overrides::{apply_overrides, parse_overrides, Override};
-pub use report::ReportConfig;
 pub use plausible::{warnings, Warning};
+pub use report::ReportConfig;
 pub use timing::{check_tick_count, ApplyCommand, TimingConfig, MAX_TICKS};
 pub use true_spacecraft::TrueSpacecraftConfig;

@@ -212,9 +212,8 @@ impl LosTrace {
     pub fn push(&mut self, t_s: f64, los_arcsec: f64) {
         if self.in_span > 0 {
             let last = self.points.last_mut().expect("a span in progress has a point");
-            if !(last.1 >= los_arcsec) {
-                last.1 = los_arcsec;
-            }
+            // f64::max keeps a NaN out unless both are NaN.
+            last.1 = last.1.max(los_arcsec);
             self.in_span += 1;
         } else {
             if self.points.len() == MAX_LOS_POINTS {

@@ -9,7 +9,7 @@ use finepoint_runtime::commands::{
 };
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::nodes::NodeError;
-use finepoint_runtime::process::{run_child, watch_signals, ChildError, Role, StopSignals};
+use finepoint_runtime::process::{run_child, watch_signals, ChildError, ExternalOptions, Role, StopSignals};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
 use finepoint_runtime::transport::ipc::WaitStrategy;
 use std::path::PathBuf;
@@ -108,6 +108,9 @@ struct NodeArgs {
     /// The scheduler's pid: the node stops when it is no longer its parent
     #[arg(long)]
     parent_pid: Option<u32>,
+    /// Started by hand for `run --external`: announce with a Hello (see docs/wire-contract.md)
+    #[arg(long)]
+    external: bool,
 }
 
 #[derive(Debug, Args)]
@@ -138,6 +141,12 @@ struct RunArgs {
     /// Record every message of the run into this log (FILE.fplog)
     #[arg(long)]
     record: Option<PathBuf>,
+    /// iceoryx2: do not start this node; wait for an external process to take its place (docs/wire-contract.md)
+    #[arg(long, value_enum, value_delimiter = ',')]
+    external: Vec<RoleArg>,
+    /// How long to wait for the external nodes to connect [s]
+    #[arg(long, default_value_t = 30.0)]
+    external_timeout_s: f64,
 }
 
 #[derive(Debug, Args)]
@@ -309,7 +318,30 @@ fn ipc_options(spin_us: u64, stop: &Signals, pin: Option<Vec<usize>>) -> anyhow:
             Some([v[0], v[1], v[2]])
         }
     };
-    Ok(IpcOptions { exe: std::env::current_exe()?, wait, stop: Some(Arc::clone(&stop.stop)), prefix: None, pin })
+    let exe = std::env::current_exe()?;
+    Ok(IpcOptions { exe, wait, stop: Some(Arc::clone(&stop.stop)), prefix: None, pin, external: Default::default() })
+}
+
+/// `--external` and `--external-timeout-s` of `run`.
+fn external_options(roles: &[RoleArg], timeout_s: f64, scenario: &std::path::Path) -> anyhow::Result<ExternalOptions> {
+    if !(timeout_s.is_finite() && (0.1..=86_400.0).contains(&timeout_s)) {
+        return Err(usage(format!("`--external-timeout-s` = {timeout_s} is not allowed: 0.1 to 86400 s")));
+    }
+    let mut names: Vec<&'static str> = Vec::new();
+    for r in roles {
+        let name = match r {
+            RoleArg::Estimator => "estimator",
+            RoleArg::Controller => "controller",
+        };
+        if !names.contains(&name) {
+            names.push(name);
+        }
+    }
+    Ok(ExternalOptions {
+        roles: names,
+        timeout: std::time::Duration::from_secs_f64(timeout_s),
+        scenario: Some(scenario.to_path_buf()),
+    })
 }
 
 /// What SIGINT and SIGTERM set (see `finepoint_runtime::process::watch_signals`).
@@ -335,8 +367,15 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             }
             let sig = signals.insert(watch_signals()?);
             let transport = match a.transport {
+                TransportArg::Inproc if !a.external.is_empty() => {
+                    return Err(usage("`--external` needs `--transport ipc` (an external node is another process)".into()))
+                }
                 TransportArg::Inproc => run::Transport::Inproc,
-                TransportArg::Ipc => run::Transport::Ipc(ipc_options(a.spin_us, sig, a.pin)?),
+                TransportArg::Ipc => {
+                    let mut o = ipc_options(a.spin_us, sig, a.pin)?;
+                    o.external = external_options(&a.external, a.external_timeout_s, &a.scenario)?;
+                    run::Transport::Ipc(o)
+                }
             };
             let mode = match a.mode {
                 ModeArg::Lockstep => Mode::Lockstep,
@@ -392,7 +431,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 RoleArg::Controller => Role::Controller,
             };
             let wait = WaitStrategy::from_spin_us(a.spin_us.min(MAX_SPIN_US));
-            match run_child(role, &a.prefix, wait, a.cpu, a.parent_pid) {
+            match run_child(role, &a.prefix, wait, a.cpu, a.parent_pid, a.external) {
                 Ok(_) => {}
                 // Told to stop by the scheduler: nothing to report.
                 Err(ChildError::Node(NodeError::Stopped { reason: "SIGINT or SIGTERM", .. })) => {

@@ -24,6 +24,7 @@ fn ipc(wait: WaitStrategy) -> (Transport, String) {
             stop: None,
             prefix: Some(prefix.clone()),
             pin: None,
+            external: Default::default(),
         }),
         prefix,
     )

@@ -28,6 +28,13 @@
 use bytemuck::{Pod, Zeroable};
 use iceoryx2::prelude::ZeroCopySend;
 
+mod hello;
+pub mod layout;
+mod wire;
+
+pub use hello::{role, Hello, TypeOffer, CONTRACT_VERSION, HELLO_MAGIC, TYPE_NAME_BYTES};
+pub use layout::{layout_hash, WireField, WireLayout, WireScalar, WireType};
+
 /// Number of error states of the estimator (δθ, δω, δb, δτ, δτ̇).
 pub const ERROR_STATES: usize = 15;
 

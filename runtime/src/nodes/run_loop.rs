@@ -17,18 +17,27 @@ pub struct NodeWatch<'a> {
     pub stop: Option<&'a AtomicBool>,
     /// The scheduler's pid: when `getppid()` no longer returns it, the scheduler died.
     pub parent_pid: Option<u32>,
+    /// A pid that must stay alive, watched by existence (an external node's
+    /// scheduler, which is not its parent).
+    pub peer_pid: Option<u32>,
 }
 
 impl NodeWatch<'_> {
     /// Only an idle limit (in-process nodes).
     pub fn idle(idle_limit: Duration) -> Self {
-        Self { idle_limit, stop: None, parent_pid: None }
+        Self { idle_limit, stop: None, parent_pid: None, peer_pid: None }
     }
 
-    /// Whether the parent this node was started by has gone.
+    /// Whether the parent this node was started by (or the watched peer) has gone.
     pub fn parent_gone(&self) -> bool {
         // SAFETY: getppid has no preconditions and cannot fail.
-        self.parent_pid.is_some_and(|p| unsafe { libc::getppid() } as u32 != p)
+        let parent_gone = self.parent_pid.is_some_and(|p| unsafe { libc::getppid() } as u32 != p);
+        let peer_gone = self.peer_pid.is_some_and(|p| {
+            // SAFETY: signal 0 only checks that the process exists.
+            let rc = unsafe { libc::kill(p as libc::pid_t, 0) };
+            rc != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH)
+        });
+        parent_gone || peer_gone
     }
 }
 

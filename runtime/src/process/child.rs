@@ -61,16 +61,21 @@ fn stop_flag() -> Result<std::sync::Arc<AtomicBool>, ChildError> {
 const IDLE_LIMIT: Duration = Duration::from_secs(60);
 
 /// Serve as `role` under `prefix`; `parent_pid` is the scheduler's pid (the
-/// node stops when it is no longer its parent).
+/// node stops when it is no longer its parent). With `external` the node
+/// was started by someone else for `run --external`: it announces itself
+/// with a Hello instead of the "ready" line and watches the scheduler's pid
+/// (from the prefix) instead of its parent.
 pub fn run_child(
     role: Role,
     prefix: &str,
     wait: WaitStrategy,
     cpu: Option<usize>,
     parent_pid: Option<u32>,
+    external: bool,
 ) -> Result<u64, ChildError> {
     let stop = stop_flag()?;
-    let watch = NodeWatch { idle_limit: IDLE_LIMIT, stop: Some(&stop), parent_pid };
+    let peer_pid = if external { super::parse_prefix(prefix).map(|(_, pid)| pid) } else { None };
+    let watch = NodeWatch { idle_limit: IDLE_LIMIT, stop: Some(&stop), parent_pid, peer_pid };
     if watch.parent_gone() {
         return Err(NodeError::Stopped { node: "node", reason: "the scheduler process is gone" }.into());
     }
@@ -80,9 +85,13 @@ pub fn run_child(
     let mut text = String::new();
     std::io::stdin().read_to_string(&mut text).map_err(ChildError::Stdin)?;
     let scn = parse_scenario(&text, Path::new("<scenario from the scheduler>"))?;
-    let ready = || {
+    let ready = |ipc: &IpcNode, name: &str| -> Result<(), TransportError> {
+        if external {
+            return super::send_hello(ipc, name);
+        }
         println!("ready");
         std::io::stdout().flush().ok();
+        Ok(())
     };
     match role {
         Role::Estimator => {
@@ -90,7 +99,7 @@ pub fn run_child(
             let ipc = IpcNode::new(prefix, "estimator")?;
             let mut sub = ipc.subscriber::<SensorSample>("sensors", wait)?;
             let mut pubs = [ipc.publisher::<Estimate>("estimate")?];
-            ready();
+            ready(&ipc, "estimator")?;
             Ok(run_node("estimator", &mut sub, &mut pubs, &watch, |m| node.handle(m))?)
         }
         Role::Controller => {
@@ -98,7 +107,7 @@ pub fn run_child(
             let ipc = IpcNode::new(prefix, "controller")?;
             let mut sub = ipc.subscriber::<Estimate>("estimate", wait)?;
             let mut pubs = [ipc.publisher::<Command>("command")?];
-            ready();
+            ready(&ipc, "controller")?;
             let exit_at = scn.timing.controller_exit_at_tick;
             let nan_at = scn.timing.controller_nan_at_tick;
             Ok(run_node("controller", &mut sub, &mut pubs, &watch, |m| {

@@ -2,10 +2,12 @@
 //! controller as child processes, each run under its own prefix.
 
 use super::{drive, DriveOptions, DriveOutcome, Mode, Ports, RunError, TickRecord};
-use crate::process::{unique_prefix, ChildNode, ChildSet, PrefixGuard, SHUTDOWN_GRACE};
+use crate::process::{
+    announce, await_external, unique_prefix, ChildNode, ChildSet, ExternalOptions, ExternalWatch, PrefixGuard, SHUTDOWN_GRACE,
+};
 use crate::scenario::Scenario;
-use crate::transport::ipc::{IpcNode, WaitStrategy};
-use finepoint_msgs::{Command, Estimate, SensorSample};
+use crate::transport::ipc::{channel, IpcNode, WaitStrategy};
+use finepoint_msgs::{Command, Estimate, Hello, SensorSample};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -23,6 +25,8 @@ pub struct IpcOptions {
     pub prefix: Option<String>,
     /// CPUs for scheduler, estimator and controller (default: unpinned).
     pub pin: Option<[usize; 3]>,
+    /// Nodes served by external processes instead of children (`--external`).
+    pub external: ExternalOptions,
 }
 
 /// Process ids of a run.
@@ -99,8 +103,15 @@ fn ipc_nodes<R>(
         let mut sensors = node.publisher::<SensorSample>("sensors")?;
         let mut estimates = node.subscriber::<Estimate>("estimate", opts.wait)?;
         let mut commands = node.subscriber::<Command>("command", opts.wait)?;
+        let mut hello = match opts.external.roles.is_empty() {
+            true => None,
+            false => Some(node.subscriber::<Hello>(channel::HELLO, WaitStrategy::Block)?),
+        };
+        if hello.is_some() {
+            announce(&prefix, scn, &opts.external)?;
+        }
         let mut children = ChildSet::default();
-        for (i, name) in ["estimator", "controller"].into_iter().enumerate() {
+        for (i, name) in ["estimator", "controller"].into_iter().enumerate().filter(|(_, n)| !opts.external.has(n)) {
             let mut args = extra.clone();
             if let Some(pin) = opts.pin {
                 args.extend(["--cpu".to_string(), pin[i + 1].to_string()]);
@@ -113,12 +124,17 @@ fn ipc_nodes<R>(
                 }
             }
         }
-        let pids = Pids {
-            scheduler: std::process::id(),
-            estimator: children.pid("estimator").unwrap_or(0),
-            controller: children.pid("controller").unwrap_or(0),
+        let external = match hello.as_mut().map(|h| await_external(&node, h, &opts.external, stop)) {
+            None => ExternalWatch::new(&node, vec![]),
+            Some(Ok(nodes)) => ExternalWatch::new(&node, nodes),
+            Some(Err(e)) => {
+                children.shutdown(SHUTDOWN_GRACE);
+                return Err(e);
+            }
         };
-        let mut alive = || children.check_alive();
+        let pid = |name| children.pid(name).or(external.pid(name)).unwrap_or(0);
+        let pids = Pids { scheduler: std::process::id(), estimator: pid("estimator"), controller: pid("controller") };
+        let mut alive = || children.check_alive().and_then(|_| external.check_alive());
         let ports = Ports {
             sensors: &mut sensors,
             estimates: &mut estimates,
@@ -128,8 +144,9 @@ fn ipc_nodes<R>(
             peer_timeout: scn.timing.peer_timeout(),
         };
         let result = f(ports);
-        let died = children.check_alive().err();
+        let died = children.check_alive().and_then(|_| external.check_alive()).err();
         children.shutdown(SHUTDOWN_GRACE);
+        external.wait_gone(2 * SHUTDOWN_GRACE);
         (result, pids, died)
     };
     drop(guard);

@@ -13,12 +13,84 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher as IoxPublisher;
 use iceoryx2::port::subscriber::Subscriber as IoxSubscriber;
 use iceoryx2::port::update_connections::UpdateConnections;
+use iceoryx2::service::builder::publish_subscribe::{PublishSubscribeOpenError, PublishSubscribeOpenOrCreateError};
 use iceoryx2::prelude::*;
 use std::fmt::Debug;
 use std::time::{Duration, Instant};
 
 type PubSubFactory<T> = iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, ()>;
 type EventFactory = iceoryx2::service::port_factory::event::PortFactory<ipc::Service>;
+
+/// Every service name is this plus the channel (`finepoint/sensors`, …),
+/// under the run's prefix.
+pub const SERVICE_ROOT: &str = "finepoint/";
+
+/// The channels of a run.
+pub mod channel {
+    /// SensorSample, scheduler → estimator.
+    pub const SENSORS: &str = "sensors";
+    /// Estimate, estimator → controller and scheduler.
+    pub const ESTIMATE: &str = "estimate";
+    /// Command, controller → scheduler.
+    pub const COMMAND: &str = "command";
+    /// Hello, an external node → scheduler (the handshake).
+    pub const HELLO: &str = "hello";
+}
+
+/// The settings every pub/sub service of a run is created with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PubSubQos {
+    /// Samples a new subscriber receives from before it connected.
+    pub history_size: usize,
+    /// The largest receive buffer a subscriber may ask for.
+    pub subscriber_max_buffer_size: usize,
+    /// Subscribers at most.
+    pub max_subscribers: usize,
+    /// Publishers at most.
+    pub max_publishers: usize,
+    /// The receive buffer finepoint's own subscribers ask for.
+    pub subscriber_buffer_size: usize,
+}
+
+/// The settings of every pub/sub service (QoS).
+pub const PUBSUB_QOS: PubSubQos =
+    PubSubQos { history_size: 0, subscriber_max_buffer_size: 64, max_subscribers: 4, max_publishers: 2, subscriber_buffer_size: 64 };
+
+/// The event id every notifier sends after each sample.
+pub const EVENT_ID: usize = 0;
+
+/// The settings every event service of a run has: iceoryx2's defaults.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EventSettings {
+    /// Listeners at most.
+    pub max_listeners: usize,
+    /// Notifiers at most.
+    pub max_notifiers: usize,
+    /// The largest event id.
+    pub event_id_max_value: usize,
+}
+
+/// The settings of every event service (`Config::default()`'s, untouched).
+pub fn event_settings() -> EventSettings {
+    let e = Config::default().defaults.event;
+    EventSettings { max_listeners: e.max_listeners, max_notifiers: e.max_notifiers, event_id_max_value: e.event_id_max_value }
+}
+
+/// The message for a service whose payload type differs from `T`: the
+/// channel, the expected and the offered type name, size and alignment.
+fn incompatible_types<T: ZeroCopySend>(config: &Config, name: &ServiceName, channel: &str) -> String {
+    use iceoryx2::service::Service as _;
+    // SAFETY: type_name only returns the name given by #[type_name]; it has no preconditions.
+    let expected = format!("{} ({} bytes, alignment {})", unsafe { <T as ZeroCopySend>::type_name() }, size_of::<T>(), align_of::<T>());
+    let offered = match ipc::Service::details(name, config, MessagingPattern::PublishSubscribe) {
+        Ok(Some(d)) => {
+            let p = &d.static_details.publish_subscribe().message_type_details().payload;
+            format!("{} ({} bytes, alignment {})", p.type_name(), p.size(), p.alignment())
+        }
+        _ => "a type that could not be read back".to_string(),
+    };
+    format!("channel `{channel}`: incompatible message types: finepoint expects {expected}, the service carries {offered} (see docs/wire-contract.md)")
+}
 
 /// How a subscriber waits for the next message.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,8 +147,9 @@ impl IpcNode {
         &self.node
     }
 
-    fn service_name(channel: &str) -> Result<ServiceName, TransportError> {
-        ServiceName::new(&format!("finepoint/{channel}")).map_err(|e| err("invalid service name", e))
+    /// The iceoryx2 service name of `channel`: [`SERVICE_ROOT`] + channel.
+    pub fn service_name(channel: &str) -> Result<ServiceName, TransportError> {
+        ServiceName::new(&format!("{SERVICE_ROOT}{channel}")).map_err(|e| err("invalid service name", e))
     }
 
     /// The pub/sub service of `channel` and its paired event service.
@@ -85,18 +158,33 @@ impl IpcNode {
         channel: &str,
     ) -> Result<(PubSubFactory<T>, EventFactory), TransportError> {
         let name = Self::service_name(channel)?;
+        let q = PUBSUB_QOS;
         let pubsub = self
             .node
             .service_builder(&name)
             .publish_subscribe::<T>()
-            .history_size(0)
-            .subscriber_max_buffer_size(64)
-            .max_subscribers(4)
-            .max_publishers(2)
+            .history_size(q.history_size)
+            .subscriber_max_buffer_size(q.subscriber_max_buffer_size)
+            .max_subscribers(q.max_subscribers)
+            .max_publishers(q.max_publishers)
             .open_or_create()
-            .map_err(|e| err("cannot open pub/sub service", e))?;
+            .map_err(|e| match e {
+                PublishSubscribeOpenOrCreateError::PublishSubscribeOpenError(PublishSubscribeOpenError::IncompatibleTypes) => {
+                    TransportError::Ipc(incompatible_types::<T>(self.node.config(), &name, channel))
+                }
+                e => err("cannot open pub/sub service", e),
+            })?;
         let event = self.node.service_builder(&name).event().open_or_create().map_err(|e| err("cannot open event service", e))?;
         Ok((pubsub, event))
+    }
+
+    /// How many publishers and subscribers `channel` has right now (the
+    /// handshake's "are the external node's ports connected").
+    pub fn connections<T: ZeroCopySend + Debug + Copy + 'static>(&self, channel: &str) -> Result<(usize, usize), TransportError> {
+        use iceoryx2::service::port_factory::PortFactory as _;
+        let (pubsub, _) = self.services::<T>(channel)?;
+        let d = pubsub.dynamic_config();
+        Ok((d.number_of_publishers(), d.number_of_subscribers()))
     }
 
     /// A publisher (and its notifier) on `channel`.
@@ -106,7 +194,7 @@ impl IpcNode {
     ) -> Result<IpcPublisher<T>, TransportError> {
         let (pubsub, event) = self.services::<T>(channel)?;
         let publisher = pubsub.publisher_builder().create().map_err(|e| err("cannot create publisher", e))?;
-        let notifier = event.notifier_builder().create().map_err(|e| err("cannot create notifier", e))?;
+        let notifier = event.notifier_builder().default_event_id(EventId::new(EVENT_ID)).create().map_err(|e| err("cannot create notifier", e))?;
         publisher.update_connections().map_err(|e| err("cannot connect publisher", e))?;
         Ok(IpcPublisher { channel, publisher, notifier })
     }
@@ -118,7 +206,7 @@ impl IpcNode {
         wait: WaitStrategy,
     ) -> Result<IpcSubscriber<T>, TransportError> {
         let (pubsub, event) = self.services::<T>(channel)?;
-        let subscriber = pubsub.subscriber_builder().buffer_size(64).create().map_err(|e| err("cannot create subscriber", e))?;
+        let subscriber = pubsub.subscriber_builder().buffer_size(PUBSUB_QOS.subscriber_buffer_size).create().map_err(|e| err("cannot create subscriber", e))?;
         let listener = event.listener_builder().create().map_err(|e| err("cannot create listener", e))?;
         let waitset = WaitSetBuilder::new()
             .signal_handling_mode(SignalHandlingMode::Disabled)

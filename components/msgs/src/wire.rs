@@ -1,0 +1,68 @@
+//! The wire tables of the messages: every field with its unit and meaning,
+//! offsets from `offset_of!` (see [`crate::layout`]). `docs/wire-contract.md`
+//! is generated from these by `tests/wire_contract.rs`.
+
+use crate::layout::wire_layout;
+use crate::{Command, Estimate, Hello, SensorSample, ERROR_STATES, TYPE_NAME_BYTES};
+
+wire_layout!(SensorSample, "finepoint::SensorSample::v2", {
+    tick: u64, "-", "control tick k; u64::MAX = stop";
+    t_ns: u64, "ns", "simulation time t_k";
+    gyro_rad_s: [f64; 3], "rad/s", "gyro rate, body frame";
+    star_tracker_q_bn: [f64; 4], "-", "star tracker q̃_bn, scalar first";
+    telescope_los_rad: [f64; 2], "rad", "guide-star line-of-sight angles";
+    telescope_valid: u32, "-", "1 = star in the telescope's field";
+    star_tracker_valid: u32, "-", "1 = star tracker solution";
+    command_previous_b_nm: [f64; 3], "N·m", "command held over [t_k−2, t_k−1)";
+    command_current_b_nm: [f64; 3], "N·m", "command switched to in [t_k−1, t_k)";
+    command_switch_ns: u64, "ns", "switch instant after t_k−1";
+    publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
+});
+
+wire_layout!(Estimate, "finepoint::Estimate::v2", {
+    tick: u64, "-", "tick k of the SensorSample answered; u64::MAX = stop";
+    t_ns: u64, "ns", "simulation time t_k";
+    valid: u32, "-", "1 = filter initialised";
+    rejected: u32, "-", "innovation-gate bits (finepoint_msgs::rejected)";
+    q_bn: [f64; 4], "-", "estimated q̂_bn, scalar first";
+    omega_b_rad_s: [f64; 3], "rad/s", "estimated body rate";
+    gyro_bias_rad_s: [f64; 3], "rad/s", "estimated gyro bias";
+    torque_b_nm: [f64; 3], "N·m", "estimated external torque, body frame";
+    torque_rate_b_nm_s: [f64; 3], "N·m/s", "its rate of change";
+    actuator_command_b_nm: [f64; 3], "N·m", "command the actuator reports holding";
+    covariance: [f64; ERROR_STATES * ERROR_STATES], "mixed", "15×15 row-major over [δθ, δω, δb, δτ, δτ̇]";
+    compute_ns: u64, "ns", "timing: estimator compute time";
+    received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";
+    publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
+});
+
+wire_layout!(Command, "finepoint::Command::v2", {
+    tick: u64, "-", "tick k of the Estimate answered; u64::MAX = stop";
+    t_ns: u64, "ns", "simulation time t_k";
+    torque_b_nm: [f64; 3], "N·m", "commanded body torque for [t_k, t_k+1)";
+    iterations: u32, "-", "solver iterations (0 if none)";
+    status: u32, "-", "finepoint_msgs::status code";
+    fallback: u32, "-", "1 = fallback law replaced a failed solve";
+    reserved: u32, "-", "always 0";
+    solve_ns: u64, "ns", "timing: solve time";
+    compute_ns: u64, "ns", "timing: controller compute time";
+    received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";
+    publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
+});
+
+wire_layout!(Hello, "finepoint::Hello::v1", {
+    magic: u64, "-", "the bytes \"FPHELLO1\" as a little-endian u64";
+    contract_version: u32, "-", "wire-contract version (1)";
+    role: u32, "-", "1 = estimator, 2 = controller";
+    pid: u32, "-", "the node's process id";
+    reserved: u32, "-", "always 0";
+    input_type_name: [u8; TYPE_NAME_BYTES], "-", "type name read, NUL-padded UTF-8";
+    input_size: u64, "bytes", "size of the message read";
+    input_alignment: u64, "bytes", "alignment of the message read";
+    input_layout_hash: u64, "-", "layout hash of the message read";
+    output_type_name: [u8; TYPE_NAME_BYTES], "-", "type name written, NUL-padded UTF-8";
+    output_size: u64, "bytes", "size of the message written";
+    output_alignment: u64, "bytes", "alignment of the message written";
+    output_layout_hash: u64, "-", "layout hash of the message written";
+    publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
+});

@@ -1,0 +1,214 @@
+"""ctypes mirrors of finepoint's wire contract (docs/wire-contract.md).
+
+Only the standard library and the `iceoryx2` PyPI package (0.10.0). Every
+struct is `#[repr(C)]` on the Rust side with native endianness; the field
+tables here are copied from the document, and `layout_hash` computes the
+same FNV-1a hash finepoint computes from its Rust types, so a mirror that
+reorders or retypes a field is refused at the handshake by name.
+"""
+
+import ctypes
+import os
+
+import iceoryx2 as iox2
+
+u8, u32, u64, f64 = ctypes.c_uint8, ctypes.c_uint32, ctypes.c_uint64, ctypes.c_double
+
+STOP_TICK = 2**64 - 1
+"""`tick == u64::MAX` on a node's input: forward a stop message and exit."""
+
+HELLO_MAGIC = int.from_bytes(b"FPHELLO1", "little")
+CONTRACT_VERSION = 1
+ROLE_ESTIMATOR, ROLE_CONTROLLER = 1, 2
+TYPE_NAME_BYTES = 64
+SERVICE_ROOT = "finepoint/"
+STATUS_LQR, STATUS_NO_ESTIMATE = 3, 5
+
+
+class SensorSample(ctypes.Structure):
+    """scheduler -> estimator, channel `sensors`."""
+
+    _fields_ = [
+        ("tick", u64),
+        ("t_ns", u64),
+        ("gyro_rad_s", f64 * 3),
+        ("star_tracker_q_bn", f64 * 4),
+        ("telescope_los_rad", f64 * 2),
+        ("telescope_valid", u32),
+        ("star_tracker_valid", u32),
+        ("command_previous_b_nm", f64 * 3),
+        ("command_current_b_nm", f64 * 3),
+        ("command_switch_ns", u64),
+        ("publish_mono_ns", u64),
+    ]
+
+    @staticmethod
+    def type_name():
+        return "finepoint::SensorSample::v2"
+
+
+class Estimate(ctypes.Structure):
+    """estimator -> controller and scheduler, channel `estimate`."""
+
+    _fields_ = [
+        ("tick", u64),
+        ("t_ns", u64),
+        ("valid", u32),
+        ("rejected", u32),
+        ("q_bn", f64 * 4),
+        ("omega_b_rad_s", f64 * 3),
+        ("gyro_bias_rad_s", f64 * 3),
+        ("torque_b_nm", f64 * 3),
+        ("torque_rate_b_nm_s", f64 * 3),
+        ("actuator_command_b_nm", f64 * 3),
+        ("covariance", f64 * 225),
+        ("compute_ns", u64),
+        ("received_mono_ns", u64),
+        ("publish_mono_ns", u64),
+    ]
+
+    @staticmethod
+    def type_name():
+        return "finepoint::Estimate::v2"
+
+
+def command_fields(broken=""):
+    """Command's fields; `broken` deliberately breaks the mirror (for tests):
+    "iterations-f32" retypes one field (same size), "extra-field" adds one."""
+    iterations = ctypes.c_float if broken == "iterations-f32" else u32
+    fields = [
+        ("tick", u64),
+        ("t_ns", u64),
+        ("torque_b_nm", f64 * 3),
+        ("iterations", iterations),
+        ("status", u32),
+        ("fallback", u32),
+        ("reserved", u32),
+        ("solve_ns", u64),
+        ("compute_ns", u64),
+        ("received_mono_ns", u64),
+        ("publish_mono_ns", u64),
+    ]
+    if broken == "extra-field":
+        fields.append(("extra", u64))
+    return fields
+
+
+class Command(ctypes.Structure):
+    """controller -> scheduler, channel `command`."""
+
+    _fields_ = command_fields(os.environ.get("FINEPOINT_EXAMPLE_BREAK", ""))
+
+    @staticmethod
+    def type_name():
+        return "finepoint::Command::v2"
+
+
+class Hello(ctypes.Structure):
+    """external node -> scheduler, channel `hello`: sent once, at start-up."""
+
+    _fields_ = [
+        ("magic", u64),
+        ("contract_version", u32),
+        ("role", u32),
+        ("pid", u32),
+        ("reserved", u32),
+        ("input_type_name", u8 * TYPE_NAME_BYTES),
+        ("input_size", u64),
+        ("input_alignment", u64),
+        ("input_layout_hash", u64),
+        ("output_type_name", u8 * TYPE_NAME_BYTES),
+        ("output_size", u64),
+        ("output_alignment", u64),
+        ("output_layout_hash", u64),
+        ("publish_mono_ns", u64),
+    ]
+
+    @staticmethod
+    def type_name():
+        return "finepoint::Hello::v1"
+
+
+_CODES = {u8: 1, u32: 2, u64: 3, f64: 4}
+
+
+def layout_hash(cls):
+    """FNV-1a 64 over the type name, size, alignment and every field's name,
+    offset, element-type code and element count (docs/wire-contract.md)."""
+    h = 0xCBF29CE484222325
+
+    def feed(data):
+        nonlocal h
+        for b in data:
+            h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+
+    def feed_u64(v):
+        feed(int(v).to_bytes(8, "little"))
+
+    feed(cls.type_name().encode())
+    feed(b"\0")
+    feed_u64(ctypes.sizeof(cls))
+    feed_u64(ctypes.alignment(cls))
+    for name, ctype in cls._fields_:
+        count, elem = 1, ctype
+        while hasattr(elem, "_length_"):
+            count, elem = count * elem._length_, elem._type_
+        feed(name.encode())
+        feed(b"\0")
+        feed_u64(getattr(cls, name).offset)
+        # A type the contract does not use gets a code it never uses.
+        feed(bytes([_CODES.get(elem, 0x80 | ctypes.sizeof(elem))]))
+        feed_u64(count)
+    return h
+
+
+def _name_bytes(s):
+    b = s.encode()[:TYPE_NAME_BYTES]
+    return (u8 * TYPE_NAME_BYTES)(*b)
+
+
+def make_hello(role, input_cls, output_cls):
+    """The Hello of this process as `role` reading `input_cls`, writing `output_cls`."""
+    h = Hello()
+    h.magic, h.contract_version, h.role, h.pid = HELLO_MAGIC, CONTRACT_VERSION, role, os.getpid()
+    h.input_type_name = _name_bytes(input_cls.type_name())
+    h.input_size, h.input_alignment = ctypes.sizeof(input_cls), ctypes.alignment(input_cls)
+    h.input_layout_hash = layout_hash(input_cls)
+    h.output_type_name = _name_bytes(output_cls.type_name())
+    h.output_size, h.output_alignment = ctypes.sizeof(output_cls), ctypes.alignment(output_cls)
+    h.output_layout_hash = layout_hash(output_cls)
+    return h
+
+
+def open_node(prefix, name):
+    """An iceoryx2 node under the run's prefix (signal handling left to us)."""
+    cfg = iox2.config.default()
+    cfg.global_cfg.prefix = iox2.FileName.new(prefix)
+    return (
+        iox2.NodeBuilder.new()
+        .name(iox2.NodeName.new(name))
+        .config(cfg)
+        .signal_handling_mode(iox2.SignalHandlingMode.Disabled)
+        .create(iox2.ServiceType.Ipc)
+    )
+
+
+def open_channel(node, channel, cls):
+    """Open (never create) a channel's pub/sub service and its event service."""
+    name = iox2.ServiceName.new(SERVICE_ROOT + channel)
+    try:
+        pubsub = node.service_builder(name).publish_subscribe(cls).open()
+    except iox2.PublishSubscribeOpenError as e:
+        raise SystemExit(
+            f"channel `{channel}`: cannot open with {cls.type_name()} "
+            f"({ctypes.sizeof(cls)} bytes, alignment {ctypes.alignment(cls)}): {e!r}"
+        ) from e
+    event = node.service_builder(name).event().open()
+    return pubsub, event
+
+
+def monotonic_ns():
+    """CLOCK_MONOTONIC, ns: the time base of every timing stamp."""
+    import time
+
+    return time.clock_gettime_ns(time.CLOCK_MONOTONIC)

@@ -150,7 +150,9 @@ def main():
         idle_s = 0.0 if got else idle_s + 0.1
         if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
             print("pd_controller: the scheduler is gone (did it refuse this node? see its message)", file=sys.stderr)
-            return 1
+            # Its prefix, with our ports' files, is already removed: skip the
+            # iceoryx2 destructors, which would only complain about that.
+            os._exit(1)
         if idle_s > IDLE_LIMIT_S:
             print(f"pd_controller: no estimate for {IDLE_LIMIT_S} s", file=sys.stderr)
             return 1

@@ -8,9 +8,9 @@
 
 use crate::nodes::{poison, run_node, ControllerNode, EstimatorNode, NodeError, NodeWatch};
 use crate::scenario::{parse_scenario, ScenarioError};
-use crate::transport::ipc::{IpcNode, WaitStrategy};
+use crate::transport::ipc::{IpcNode, IpcPublisher, WaitStrategy};
 use crate::transport::TransportError;
-use finepoint_msgs::{Command, Estimate, SensorSample};
+use finepoint_msgs::{Command, Estimate, Hello, SensorSample};
 use std::io::{Read, Write};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -85,13 +85,14 @@ pub fn run_child(
     let mut text = String::new();
     std::io::stdin().read_to_string(&mut text).map_err(ChildError::Stdin)?;
     let scn = parse_scenario(&text, Path::new("<scenario from the scheduler>"))?;
-    let ready = |ipc: &IpcNode, name: &str| -> Result<(), TransportError> {
+    // An external node's Hello publisher is kept for the whole run.
+    let ready = |ipc: &IpcNode, name: &str| -> Result<Option<IpcPublisher<Hello>>, TransportError> {
         if external {
-            return super::send_hello(ipc, name);
+            return super::send_hello(ipc, name).map(Some);
         }
         println!("ready");
         std::io::stdout().flush().ok();
-        Ok(())
+        Ok(None)
     };
     match role {
         Role::Estimator => {
@@ -99,7 +100,7 @@ pub fn run_child(
             let ipc = IpcNode::new(prefix, "estimator")?;
             let mut sub = ipc.subscriber::<SensorSample>("sensors", wait)?;
             let mut pubs = [ipc.publisher::<Estimate>("estimate")?];
-            ready(&ipc, "estimator")?;
+            let _hello = ready(&ipc, "estimator")?;
             Ok(run_node("estimator", &mut sub, &mut pubs, &watch, |m| node.handle(m))?)
         }
         Role::Controller => {
@@ -107,7 +108,7 @@ pub fn run_child(
             let ipc = IpcNode::new(prefix, "controller")?;
             let mut sub = ipc.subscriber::<Estimate>("estimate", wait)?;
             let mut pubs = [ipc.publisher::<Command>("command")?];
-            ready(&ipc, "controller")?;
+            let _hello = ready(&ipc, "controller")?;
             let exit_at = scn.timing.controller_exit_at_tick;
             let nan_at = scn.timing.controller_nan_at_tick;
             Ok(run_node("controller", &mut sub, &mut pubs, &watch, |m| {

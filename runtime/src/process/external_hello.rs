@@ -2,7 +2,7 @@
 //! must read and write, the check of a received [`Hello`] against it
 //! (naming the channel and every difference), and the node side's send.
 
-use crate::transport::ipc::{channel, IpcNode};
+use crate::transport::ipc::{channel, IpcNode, IpcPublisher};
 use crate::transport::{Publisher, Stamped, TransportError};
 use finepoint_msgs::{role, Command, Estimate, Hello, SensorSample, TypeOffer, CONTRACT_VERSION, HELLO_MAGIC};
 
@@ -121,8 +121,12 @@ pub fn check_hello(h: &Hello) -> Result<&'static str, (Option<&'static str>, Str
 
 /// The node side: announce this process as `role` on the run's `hello`
 /// channel (the scheduler must already be waiting; see docs/wire-contract.md).
-pub fn send_hello(ipc: &IpcNode, role: &str) -> Result<(), TransportError> {
+/// Keep the returned publisher until the run ends: a sample lives in its
+/// publisher's memory, and dropping it early may take the Hello with it
+/// before the scheduler has read it.
+pub fn send_hello(ipc: &IpcNode, role: &str) -> Result<IpcPublisher<Hello>, TransportError> {
     let c = RoleContract::of(role).ok_or_else(|| TransportError::Ipc(format!("no such role `{role}`")))?;
     let mut publisher = ipc.publisher::<Hello>(channel::HELLO)?;
-    publisher.publish(&c.hello(std::process::id()))
+    publisher.publish(&c.hello(std::process::id()))?;
+    Ok(publisher)
 }

@@ -46,7 +46,7 @@ fn every_difference_is_named() {
     assert!(msg.contains(&format!("channel `estimate`: offered {}", Estimate::TYPE_NAME)), "{msg}");
     assert!(msg.contains(&format!("size {} bytes (expected {})", Estimate::SIZE - 8, Estimate::SIZE)), "{msg}");
     assert!(msg.contains("alignment 4 (expected 8)"), "{msg}");
-    assert!(msg.contains(&format!("channel `command`: offered my::Command")), "{msg}");
+    assert!(msg.contains("channel `command`: offered my::Command"), "{msg}");
     assert!(msg.contains(&format!("type name \"my::Command\" (expected \"{}\")", Command::TYPE_NAME)), "{msg}");
 }
 
@@ -77,8 +77,14 @@ fn incompatible_service_types_are_named_with_both_sides() {
         let node = IpcNode::new(&prefix, "scheduler").unwrap();
         let err = node.subscriber::<Command>("command", WaitStrategy::Block).err().expect("refused").to_string();
         assert!(err.contains("channel `command`"), "{err}");
-        assert!(err.contains(&format!("finepoint expects {} ({} bytes, alignment 8)", Command::TYPE_NAME, Command::SIZE)), "{err}");
-        assert!(err.contains(&format!("the service carries {} ({} bytes, alignment 8)", Estimate::TYPE_NAME, Estimate::SIZE)), "{err}");
+        assert!(
+            err.contains(&format!("finepoint expects {} ({} bytes, alignment 8)", Command::TYPE_NAME, Command::SIZE)),
+            "{err}"
+        );
+        assert!(
+            err.contains(&format!("the service carries {} ({} bytes, alignment 8)", Estimate::TYPE_NAME, Estimate::SIZE)),
+            "{err}"
+        );
     }
     drop(guard);
     assert!(prefix_files(&prefix).is_empty());

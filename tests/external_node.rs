@@ -89,10 +89,12 @@ fn no_external_node_fails_after_the_timeout_naming_it() {
     let dir = tempfile::tempdir().unwrap();
     let scn = scenario(dir.path(), 10.0);
     let out = dir.path().join("out");
-    let run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--external-timeout-s", "0.5", "--out"]
-        .into_iter()
-        .chain([out.to_str().unwrap()])
-        .collect::<Vec<_>>());
+    let run = Run::start(
+        &["run", scn.to_str().unwrap(), "--external", "controller", "--external-timeout-s", "0.5", "--out"]
+            .into_iter()
+            .chain([out.to_str().unwrap()])
+            .collect::<Vec<_>>(),
+    );
     let pid = run.pid();
     let (status, _, err) = run.finish(Duration::from_secs(30));
     assert_eq!(status.code(), Some(1), "{err}");
@@ -151,6 +153,10 @@ fn external_needs_the_ipc_transport() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("`--external` needs `--transport ipc`"));
-    let o = Command::new(FINEPOINT).current_dir(root()).args(["run", "configs/paper-demo.toml", "--external", "plant"]).output().unwrap();
+    let o = Command::new(FINEPOINT)
+        .current_dir(root())
+        .args(["run", "configs/paper-demo.toml", "--external", "plant"])
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }

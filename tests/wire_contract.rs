@@ -133,7 +133,8 @@ fn the_document_matches_the_types() {
         return;
     }
     if fresh != doc {
-        let line = doc.lines().zip(fresh.lines()).position(|(a, b)| a != b).unwrap_or(doc.lines().count().min(fresh.lines().count()));
+        let line =
+            doc.lines().zip(fresh.lines()).position(|(a, b)| a != b).unwrap_or(doc.lines().count().min(fresh.lines().count()));
         panic!(
             "docs/wire-contract.md differs from the Rust types at line {}:\n  doc:   {:?}\n  types: {:?}\nrun `FINEPOINT_BLESS=1 cargo test --release --test wire_contract` and review the diff",
             line + 1,
@@ -212,7 +213,10 @@ fn the_layout_hash_is_the_documented_fnv1a() {
     assert_eq!(Command::LAYOUT_HASH, reference_hash("finepoint::Command::v2", 88, 8, &fields));
     // FNV-1a of the empty input is the offset basis; of "a", the published value.
     assert_eq!(reference_hash("", 0, 0, &[]), layout_hash("", 0, 0, &[]));
-    assert_eq!([b'a'].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x0100_0000_01b3)), 0xaf63_dc4c_8601_ec8c);
+    assert_eq!(
+        [b'a'].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ *b as u64).wrapping_mul(0x0100_0000_01b3)),
+        0xaf63_dc4c_8601_ec8c
+    );
 }
 
 #[test]

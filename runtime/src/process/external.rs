@@ -112,8 +112,7 @@ fn iceoryx_node_alive(config: &Config, pid: u32) -> Option<bool> {
 fn connected(node: &IpcNode, role: &str) -> Result<bool, RunError> {
     Ok(match role {
         "estimator" => {
-            node.connections::<SensorSample>(channel::SENSORS)?.1 >= 1
-                && node.connections::<Estimate>(channel::ESTIMATE)?.0 >= 1
+            node.connections::<SensorSample>(channel::SENSORS)?.1 >= 1 && node.connections::<Estimate>(channel::ESTIMATE)?.0 >= 1
         }
         // The scheduler subscribes to `estimate` as well.
         _ => node.connections::<Estimate>(channel::ESTIMATE)?.1 >= 2 && node.connections::<Command>(channel::COMMAND)?.0 >= 1,
@@ -201,7 +200,8 @@ impl ExternalWatch {
         for n in &self.nodes {
             let pid_ok = super::pid_alive(n.pid) && !zombie(n.pid);
             if !pid_ok || iceoryx_node_alive(&self.config, n.pid) == Some(false) {
-                let status = format!("external pid {}: {}", n.pid, if pid_ok { "its iceoryx2 node is dead" } else { "process gone" });
+                let status =
+                    format!("external pid {}: {}", n.pid, if pid_ok { "its iceoryx2 node is dead" } else { "process gone" });
                 return Err(RunError::PeerDied { node: n.role, status });
             }
         }
@@ -212,7 +212,9 @@ impl ExternalWatch {
     /// to leave; say which did not (they are not ours to signal).
     pub fn wait_gone(&self, grace: Duration) {
         let start = Instant::now();
-        let gone = |n: &ExternalNode| !super::pid_alive(n.pid) || zombie(n.pid) || iceoryx_node_alive(&self.config, n.pid) == Some(false);
+        let gone = |n: &ExternalNode| {
+            !super::pid_alive(n.pid) || zombie(n.pid) || iceoryx_node_alive(&self.config, n.pid) == Some(false)
+        };
         while !self.nodes.iter().all(gone) && start.elapsed() < grace {
             std::thread::sleep(Duration::from_millis(10));
         }

@@ -83,9 +83,7 @@ fn offer_differences(channel: &str, offered: &TypeOffer, expected: &TypeOffer) -
             offered.layout_hash, expected.layout_hash
         ));
     }
-    (!what.is_empty()).then(|| {
-        format!("channel `{channel}`: offered {offered}, expected {expected}: {}", what.join("; "))
-    })
+    (!what.is_empty()).then(|| format!("channel `{channel}`: offered {offered}, expected {expected}: {}", what.join("; ")))
 }
 
 /// Check a received Hello: the magic, the contract version, a known role,
@@ -105,13 +103,11 @@ pub fn check_hello(h: &Hello) -> Result<&'static str, (Option<&'static str>, Str
         ));
     }
     let c = RoleContract::of(name).expect("a known role has a contract");
-    let diffs: Vec<String> = [
-        offer_differences(c.input_channel, &h.input(), &c.input),
-        offer_differences(c.output_channel, &h.output(), &c.output),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
+    let diffs: Vec<String> =
+        [offer_differences(c.input_channel, &h.input(), &c.input), offer_differences(c.output_channel, &h.output(), &c.output)]
+            .into_iter()
+            .flatten()
+            .collect();
     if diffs.is_empty() {
         Ok(name)
     } else {

@@ -18,8 +18,7 @@ pub use child::{run_child, ChildError, Role};
 pub use cleanup::{prefix_files, remove_prefix_files, unique_prefix, PrefixGuard};
 pub use emergency::emergency_cleanup;
 pub use external::{
-    announce, await_external, environment, ExternalNode, ExternalOptions, ExternalWatch, DEFAULT_CONNECT_TIMEOUT,
-    ENV_PREFIX,
+    announce, await_external, environment, ExternalNode, ExternalOptions, ExternalWatch, DEFAULT_CONNECT_TIMEOUT, ENV_PREFIX,
 };
 pub use external_hello::{check_hello, send_hello, RoleContract};
 pub use signals::{watch_signals, StopSignals};

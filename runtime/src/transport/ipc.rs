@@ -13,8 +13,8 @@ use iceoryx2::port::notifier::Notifier;
 use iceoryx2::port::publisher::Publisher as IoxPublisher;
 use iceoryx2::port::subscriber::Subscriber as IoxSubscriber;
 use iceoryx2::port::update_connections::UpdateConnections;
-use iceoryx2::service::builder::publish_subscribe::{PublishSubscribeOpenError, PublishSubscribeOpenOrCreateError};
 use iceoryx2::prelude::*;
+use iceoryx2::service::builder::publish_subscribe::{PublishSubscribeOpenError, PublishSubscribeOpenOrCreateError};
 use std::fmt::Debug;
 use std::time::{Duration, Instant};
 
@@ -53,8 +53,13 @@ pub struct PubSubQos {
 }
 
 /// The settings of every pub/sub service (QoS).
-pub const PUBSUB_QOS: PubSubQos =
-    PubSubQos { history_size: 0, subscriber_max_buffer_size: 64, max_subscribers: 4, max_publishers: 2, subscriber_buffer_size: 64 };
+pub const PUBSUB_QOS: PubSubQos = PubSubQos {
+    history_size: 0,
+    subscriber_max_buffer_size: 64,
+    max_subscribers: 4,
+    max_publishers: 2,
+    subscriber_buffer_size: 64,
+};
 
 /// The event id every notifier sends after each sample.
 pub const EVENT_ID: usize = 0;
@@ -81,7 +86,8 @@ pub fn event_settings() -> EventSettings {
 fn incompatible_types<T: ZeroCopySend>(config: &Config, name: &ServiceName, channel: &str) -> String {
     use iceoryx2::service::Service as _;
     // SAFETY: type_name only returns the name given by #[type_name]; it has no preconditions.
-    let expected = format!("{} ({} bytes, alignment {})", unsafe { <T as ZeroCopySend>::type_name() }, size_of::<T>(), align_of::<T>());
+    let expected =
+        format!("{} ({} bytes, alignment {})", unsafe { <T as ZeroCopySend>::type_name() }, size_of::<T>(), align_of::<T>());
     let offered = match ipc::Service::details(name, config, MessagingPattern::PublishSubscribe) {
         Ok(Some(d)) => {
             let p = &d.static_details.publish_subscribe().message_type_details().payload;
@@ -194,7 +200,11 @@ impl IpcNode {
     ) -> Result<IpcPublisher<T>, TransportError> {
         let (pubsub, event) = self.services::<T>(channel)?;
         let publisher = pubsub.publisher_builder().create().map_err(|e| err("cannot create publisher", e))?;
-        let notifier = event.notifier_builder().default_event_id(EventId::new(EVENT_ID)).create().map_err(|e| err("cannot create notifier", e))?;
+        let notifier = event
+            .notifier_builder()
+            .default_event_id(EventId::new(EVENT_ID))
+            .create()
+            .map_err(|e| err("cannot create notifier", e))?;
         publisher.update_connections().map_err(|e| err("cannot connect publisher", e))?;
         Ok(IpcPublisher { channel, publisher, notifier })
     }
@@ -206,7 +216,11 @@ impl IpcNode {
         wait: WaitStrategy,
     ) -> Result<IpcSubscriber<T>, TransportError> {
         let (pubsub, event) = self.services::<T>(channel)?;
-        let subscriber = pubsub.subscriber_builder().buffer_size(PUBSUB_QOS.subscriber_buffer_size).create().map_err(|e| err("cannot create subscriber", e))?;
+        let subscriber = pubsub
+            .subscriber_builder()
+            .buffer_size(PUBSUB_QOS.subscriber_buffer_size)
+            .create()
+            .map_err(|e| err("cannot create subscriber", e))?;
         let listener = event.listener_builder().create().map_err(|e| err("cannot create listener", e))?;
         let waitset = WaitSetBuilder::new()
             .signal_handling_mode(SignalHandlingMode::Disabled)

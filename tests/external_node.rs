@@ -138,9 +138,23 @@ fn a_hello_for_a_node_the_scheduler_runs_itself_is_refused() {
     let (status, _, err) = run.finish(Duration::from_secs(30));
     assert_eq!(status.code(), Some(1), "{err}");
     assert!(err.contains("this run serves it itself"), "{err}");
-    // The refused node notices that the scheduler is gone and stops.
-    let (s, e) = wait_child(node, Duration::from_secs(10));
-    assert!(!s.success(), "{e}");
+    // The refused node gets the stop message (or sees the scheduler gone) and leaves.
+    wait_child(node, Duration::from_secs(10));
+    assert_clean(pid);
+}
+
+#[test]
+fn sigint_while_waiting_for_the_external_node_exits_130() {
+    let dir = tempfile::tempdir().unwrap();
+    let scn = scenario(dir.path(), 10.0);
+    let out = dir.path().join("out");
+    let mut run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--out", out.to_str().unwrap()]);
+    run.environment("controller");
+    let pid = run.pid();
+    // SAFETY: kill only sends a signal to the run we started.
+    assert_eq!(unsafe { libc::kill(pid as i32, libc::SIGINT) }, 0);
+    let (status, _, err) = run.finish(Duration::from_secs(10));
+    assert_eq!(status.code(), Some(130), "{err}");
     assert_clean(pid);
 }
 

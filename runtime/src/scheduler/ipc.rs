@@ -107,9 +107,6 @@ fn ipc_nodes<R>(
             true => None,
             false => Some(node.subscriber::<Hello>(channel::HELLO, WaitStrategy::Block)?),
         };
-        if hello.is_some() {
-            announce(&prefix, scn, &opts.external)?;
-        }
         let mut children = ChildSet::default();
         for (i, name) in ["estimator", "controller"].into_iter().enumerate().filter(|(_, n)| !opts.external.has(n)) {
             let mut args = extra.clone();
@@ -124,10 +121,15 @@ fn ipc_nodes<R>(
                 }
             }
         }
+        if hello.is_some() {
+            announce(&prefix, scn, &opts.external)?;
+        }
         let external = match hello.as_mut().map(|h| await_external(&node, h, &opts.external, stop)) {
             None => ExternalWatch::new(&node, vec![]),
             Some(Ok(nodes)) => ExternalWatch::new(&node, nodes),
             Some(Err(e)) => {
+                // The children started already wait for ticks: stop them as a run's end would.
+                let _ = crate::transport::Publisher::publish(&mut sensors, &<SensorSample as crate::nodes::Ticked>::stop());
                 children.shutdown(SHUTDOWN_GRACE);
                 return Err(e);
             }

@@ -127,6 +127,27 @@ fn a_killed_external_controller_fails_the_run_naming_it() {
 }
 
 #[test]
+fn a_stopped_external_controller_is_named_as_silent() {
+    let dir = tempfile::tempdir().unwrap();
+    let scn = scenario(dir.path(), 100_000.0);
+    let out = dir.path().join("out");
+    let mut run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--out", out.to_str().unwrap()]);
+    let env = run.environment("controller");
+    let mut node = start_node("controller", env_value(&env, "FINEPOINT_PREFIX"), &scn);
+    run.wait_line(|l| l.starts_with("external controller: connected"));
+    std::thread::sleep(Duration::from_millis(300));
+    // SAFETY: kill only sends a signal to the node we started.
+    unsafe { libc::kill(node.id() as i32, libc::SIGSTOP) }; // alive, but says nothing
+    let pid = run.pid();
+    let (status, _, err) = run.finish(Duration::from_secs(30));
+    node.kill().unwrap();
+    node.wait().unwrap();
+    assert_eq!(status.code(), Some(1), "{err}");
+    assert!(err.contains("the controller sent nothing for 2 s"), "{err}");
+    assert_clean(pid);
+}
+
+#[test]
 fn a_hello_for_a_node_the_scheduler_runs_itself_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let scn = scenario(dir.path(), 10.0);

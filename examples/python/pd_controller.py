@@ -13,7 +13,7 @@ Law, per tick k, from the Estimate of tick k (body frame):
     u = −J (ωn² θ + 2 ζ ωn ω̂) − (τ̂ + τ̂̇ T/2),   |u_i| ≤ τ_max
 J, T, q_rn and τ_max come from the environment the scheduler prints (the
 flight model's values, never the plant's truth); ωn and ζ from
-FINEPOINT_PD_WN_RAD_S (default 0.3) and FINEPOINT_PD_ZETA (default 0.9).
+FINEPOINT_PD_WN_RAD_S (default 0.5) and FINEPOINT_PD_ZETA (default 0.9).
 """
 
 import ctypes
@@ -67,7 +67,7 @@ class PdLaw:
         j = env_floats("FINEPOINT_INERTIA_B_KG_M2", 9)
         self.j = [j[0:3], j[3:6], j[6:9]]
         self.tau_max = float(os.environ["FINEPOINT_TORQUE_LIMIT_NM"])
-        wn = float(os.environ.get("FINEPOINT_PD_WN_RAD_S", "0.3"))
+        wn = float(os.environ.get("FINEPOINT_PD_WN_RAD_S", "0.5"))
         zeta = float(os.environ.get("FINEPOINT_PD_ZETA", "0.9"))
         self.kp, self.kd = wn * wn, 2.0 * zeta * wn
 

@@ -157,7 +157,13 @@ pub fn execute_partial(
         Transport::Inproc => "in-process threads, unpinned".to_string(),
         Transport::Ipc(o) => crate::process::placement(o.pin),
     };
-    let o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
+    let mut o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
+    if let Transport::Ipc(opts) = transport {
+        o.summary.external = opts.external.roles.iter().map(|r| r.to_string()).collect();
+        if opts.external.has("controller") {
+            o.summary.controller_law = "external controller (the user's process)".into();
+        }
+    }
     Ok((o, outcome.failure))
 }
 
@@ -255,6 +261,9 @@ fn print_summary(s: &RunSummary) {
     };
     println!("{} — {} ticks, {}, {} mode, seed {} — {}", s.scenario, s.ticks, s.controller_law, s.mode, s.seed, s.status);
     println!("  transport                 {transport}");
+    if !s.external.is_empty() {
+        println!("  external nodes            {} (the user's own processes, pids below)", s.external.join(", "));
+    }
     if !s.overrides.is_empty() {
         println!("  overrides (--set)         {}", s.overrides.join("  "));
     }
@@ -294,7 +303,12 @@ fn print_summary(s: &RunSummary) {
     println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
     println!("  max |torque command|      {:.3e} N·m   {} ticks at the actuator limit", s.max_abs_torque_nm, p.saturated_ticks);
     let m = &s.mpc;
-    if s.controller == "lqr" {
+    if s.external.iter().any(|r| r == "controller") {
+        println!(
+            "  controller                external: its own solve_ns reports p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
+            m.solve_us.p50, m.solve_us.p99, m.solve_us.max
+        );
+    } else if s.controller == "lqr" {
         println!(
             "  controller                LQR law every tick (no QP to solve): p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
             m.solve_us.p50, m.solve_us.p99, m.solve_us.max

@@ -137,6 +137,8 @@ pub struct RunSummary {
     pub mode: String,
     /// Process ids by node (all equal for inproc).
     pub processes: Processes,
+    /// Nodes served by the user's own processes (`--external`), not finepoint's.
+    pub external: Vec<String>,
     /// Where the processes ran (pinning), stated with every latency figure.
     pub placement: String,
     /// Latency histograms by name.
@@ -282,6 +284,7 @@ impl RunSummary {
             digest: stats.digest.hex(),
             mode: String::new(),
             processes: Processes::default(),
+            external: Vec::new(),
             placement: String::new(),
             latency: stats.latency.summary(),
             deadline: stats.latency.deadline.clone(),

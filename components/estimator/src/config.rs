@@ -56,6 +56,15 @@ pub struct MekfConfig {
     /// unknown misalignment, an overconfident covariance — otherwise rejects
     /// that sensor for good.
     pub gate_recovery_after: u32,
+    /// Below this estimated body rate (norm, rad/s) the period's Φ and
+    /// Q_d are the first-order expansion in ω̂ about ω = 0, precomputed
+    /// when the filter is built, instead of Van Loan's 30 × 30 matrix
+    /// exponential every period (module `transition`); above it, the exact
+    /// discretisation. Default 1e-4 (≈ 21″/s at 1 s): the neglected term is
+    /// of relative size (‖ω̂‖·dt)² ≤ 1e-8, and ≈ 1e-11 in fine pointing
+    /// (‖ω̂‖ ≈ 2e-6 rad/s); its measured effect on the pointing metrics is
+    /// in the README. 0 = exact every period (as before, bit-identical).
+    pub transition_linear_max_rate_rad_s: f64,
 }
 
 impl Default for MekfConfig {
@@ -72,6 +81,7 @@ impl Default for MekfConfig {
             star_tracker_gate_probability: 0.999,
             torque_model_uncertainty_pct: 0.0,
             gate_recovery_after: 10,
+            transition_linear_max_rate_rad_s: 1e-4,
         }
     }
 }
@@ -92,6 +102,7 @@ impl MekfConfig {
         gate_probability("telescope_gate_probability", self.telescope_gate_probability)?;
         gate_probability("star_tracker_gate_probability", self.star_tracker_gate_probability)?;
         finepoint_plant::validate::in_range("torque_model_uncertainty_pct", self.torque_model_uncertainty_pct, 0.0, 1000.0)?;
+        finepoint_plant::validate::in_range("transition_linear_max_rate_rad_s", self.transition_linear_max_rate_rad_s, 0.0, 1.0)?;
         Ok(())
     }
 }

@@ -4,7 +4,8 @@ use crate::config::{MekfConfig, SensorModel};
 use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 use crate::input::TorqueInput;
-use crate::model::{constant_acceleration_noise, discretize, error_dynamics, N};
+use crate::model::{constant_acceleration_noise, N};
+use crate::transition::Transition;
 use crate::update::{fuse_gated, Fused, Row};
 use finepoint_plant::attitude::{AttitudeState, RigidBody};
 use finepoint_plant::validate::{positive, ConfigError};
@@ -60,6 +61,8 @@ pub struct Mekf {
     exposure_mean_b: Option<Vector3<f64>>,
     /// Consecutive rejections of [star tracker, telescope].
     consecutive_rejections: [u32; 2],
+    /// Φ(ω̂) and Q_d(ω̂) of one period.
+    transition: Transition,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -94,6 +97,15 @@ impl Mekf {
             star_tracker_d2: chi_square_threshold(3, cfg.star_tracker_gate_probability).expect("validated probability"),
             telescope_d2: chi_square_threshold(2, cfg.telescope_gate_probability).expect("validated probability"),
         };
+        let q_diag = [
+            0.0,
+            cfg.rate_noise_rad_s_per_rts.powi(2),
+            model.gyro_sigma_u.powi(2),
+            cfg.torque_noise_nm_per_rts.powi(2),
+            cfg.torque_rate_noise_nm_s_per_rts.powi(2),
+        ];
+        let transition =
+            Transition::new(&model.inertia_b_kg_m2, &inertia_inv, q_diag, dt_s, cfg.transition_linear_max_rate_rad_s);
         Ok(Self {
             model,
             cfg,
@@ -109,6 +121,7 @@ impl Mekf {
             last_rejected: RejectedFlags::default(),
             exposure_mean_b: None,
             consecutive_rejections: [0; 2],
+            transition,
         })
     }
 
@@ -179,19 +192,7 @@ impl Mekf {
     /// (in its two stretches, the configured RK4 sub-steps shared between
     /// them), and the covariance, which does not depend on the command.
     fn propagate(&mut self, input: &TorqueInput) {
-        let (f, qc) = error_dynamics(
-            &self.model.inertia_b_kg_m2,
-            &self.inertia_inv,
-            &self.x.omega_b_rad_s,
-            [
-                0.0,
-                self.cfg.rate_noise_rad_s_per_rts.powi(2),
-                self.model.gyro_sigma_u.powi(2),
-                self.cfg.torque_noise_nm_per_rts.powi(2),
-                self.cfg.torque_rate_noise_nm_s_per_rts.powi(2),
-            ],
-        );
-        let (phi, qd) = discretize(&f, &qc, self.dt_s);
+        let (phi, qd) = self.transition.at(&self.x.omega_b_rad_s);
         let mut s = AttitudeState { q_bn: self.x.q_bn, omega_b_rad_s: self.x.omega_b_rad_s };
         let star_b = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&self.model.guide_star_n);
         // Trapezoidal mean of the star direction over the period (the exposure).

@@ -42,6 +42,7 @@ mod filter;
 mod gate;
 mod input;
 mod model;
+mod transition;
 mod update;
 
 pub use config::{MekfConfig, SensorModel};
@@ -50,3 +51,4 @@ pub use filter::{Measurements, Mekf, StateEstimate};
 pub use gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 pub use input::TorqueInput;
 pub use model::{discretize, error_dynamics, N};
+pub use transition::Transition;

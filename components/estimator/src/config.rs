@@ -65,6 +65,32 @@ pub struct MekfConfig {
     /// (‖ω̂‖ ≈ 2e-6 rad/s); its measured effect on the pointing metrics is
     /// in the README. 0 = exact every period (as before, bit-identical).
     pub transition_linear_max_rate_rad_s: f64,
+    /// Acquisition: the first valid telescope sample (and the first after
+    /// `acquisition_reset_after_s` without one) is not gated and fused but
+    /// sets the two cross-boresight attitude errors from the telescope alone
+    /// (their prior knowledge, star-tracker class, discarded; variance
+    /// σ²_tel for an instantaneous sample on the boresight, module
+    /// `acquisition`). Default true. Measured on pointing-vs-sensing it
+    /// changes nothing there (the first sample's update already takes the
+    /// line of sight to σ_tel; the whole-run floor comes from telescope
+    /// rejections in the first minute, README); it matters after a loss,
+    /// when the gate would reject the returning star.
+    pub acquisition_reset: bool,
+    /// Guide-star loss that makes the next valid telescope sample an
+    /// acquisition reset again: this long without a valid telescope sample,
+    /// s (default 10). Samples the χ² gate rejects do not count as a loss
+    /// (the gate's recovery, `gate_recovery_after`, handles those): a reset
+    /// after 5 s of rejections, tried, made the 1e-3″ level of
+    /// pointing-vs-sensing lose the star (README).
+    pub acquisition_reset_after_s: f64,
+    /// After an acquisition reset, telescope samples are fused without the
+    /// χ² gate for this long, s (default 60; 0 = gated at once). In the
+    /// first minute the filter's rate and bias are star-tracker and gyro
+    /// class and its covariance too small for them, so a 0.999 gate rejected
+    /// good fine samples in runs of ten and the line of sight drifted away
+    /// between the gate's recoveries: the whole-run floor of
+    /// pointing-vs-sensing (README). Outliers in that window are fused.
+    pub acquisition_ungated_s: f64,
 }
 
 impl Default for MekfConfig {
@@ -82,6 +108,9 @@ impl Default for MekfConfig {
             torque_model_uncertainty_pct: 0.0,
             gate_recovery_after: 10,
             transition_linear_max_rate_rad_s: 1e-4,
+            acquisition_reset: true,
+            acquisition_reset_after_s: 10.0,
+            acquisition_ungated_s: 60.0,
         }
     }
 }
@@ -103,6 +132,8 @@ impl MekfConfig {
         gate_probability("star_tracker_gate_probability", self.star_tracker_gate_probability)?;
         finepoint_plant::validate::in_range("torque_model_uncertainty_pct", self.torque_model_uncertainty_pct, 0.0, 1000.0)?;
         finepoint_plant::validate::in_range("transition_linear_max_rate_rad_s", self.transition_linear_max_rate_rad_s, 0.0, 1.0)?;
+        positive("acquisition_reset_after_s", self.acquisition_reset_after_s)?;
+        non_negative("acquisition_ungated_s", self.acquisition_ungated_s)?;
         Ok(())
     }
 }

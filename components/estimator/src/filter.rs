@@ -1,5 +1,6 @@
 //! The MEKF state, its propagation and its initialisation.
 
+use crate::acquisition::reset_line_of_sight;
 use crate::config::{MekfConfig, SensorModel};
 use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
@@ -63,6 +64,12 @@ pub struct Mekf {
     consecutive_rejections: [u32; 2],
     /// Φ(ω̂) and Q_d(ω̂) of one period.
     transition: Transition,
+    /// Step of the last valid telescope sample, fused or not (`None`: never).
+    last_telescope_step: Option<u64>,
+    /// Acquisition resets applied since the filter was built.
+    acquisition_resets: u64,
+    /// Step of the last acquisition reset (`None`: none yet).
+    acquisition_step: Option<u64>,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -122,6 +129,9 @@ impl Mekf {
             exposure_mean_b: None,
             consecutive_rejections: [0; 2],
             transition,
+            last_telescope_step: None,
+            acquisition_resets: 0,
+            acquisition_step: None,
         })
     }
 
@@ -138,6 +148,25 @@ impl Mekf {
     /// Which measurements the χ² gate rejected in the last step.
     pub fn last_rejected(&self) -> RejectedFlags {
         self.last_rejected
+    }
+
+    /// Telescope samples applied as an acquisition reset of the line of
+    /// sight (the first valid one, and the first after each loss of
+    /// `acquisition_reset_after_s`), see `MekfConfig::acquisition_reset`.
+    pub fn acquisition_resets(&self) -> u64 {
+        self.acquisition_resets
+    }
+
+    /// Whether the next valid telescope sample is an acquisition reset.
+    fn acquiring(&self) -> bool {
+        self.cfg.acquisition_reset
+            && self.last_telescope_step.is_none_or(|k| (self.steps - k) as f64 * self.dt_s >= self.cfg.acquisition_reset_after_s)
+    }
+
+    /// Whether telescope samples are still fused ungated after the last
+    /// acquisition reset (`acquisition_ungated_s`).
+    fn in_acquisition_window(&self) -> bool {
+        self.acquisition_step.is_some_and(|k| ((self.steps - k) as f64) * self.dt_s < self.cfg.acquisition_ungated_s)
     }
 
     /// Whether the first measurements have initialised the filter.
@@ -239,6 +268,7 @@ impl Mekf {
         self.last_rejected = RejectedFlags::default();
         m.commanded_torque.check(self.dt_s, step)?;
         let mut rows: [Option<(Source, Row)>; 3] = [None; 3];
+        let mut acquiring = false;
         if !self.initialised {
             if !self.initialise(m) {
                 return Ok(&self.x);
@@ -255,6 +285,9 @@ impl Mekf {
             }
         }
         if let Some(los) = m.telescope_los_rad {
+            // Acquisition is decided before this sample counts as seen.
+            acquiring = self.acquiring();
+            self.last_telescope_step = Some(step);
             // Before the first propagation the sample is instantaneous.
             let exposure = self.exposure_mean_b.map(|s_b| (s_b, self.dt_s));
             let row = Row::telescope(&self.x, &self.model.guide_star_n, los, self.model.telescope_sigma_rad, exposure);
@@ -268,6 +301,15 @@ impl Mekf {
         for (source, row) in rows.iter().flatten() {
             let fused = match source {
                 Source::Gyro => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
+                Source::Telescope if acquiring => {
+                    reset_line_of_sight(&mut self.p, &mut dx, row).map(|()| {
+                        self.acquisition_resets += 1;
+                        self.acquisition_step = Some(step);
+                        self.consecutive_rejections[1] = 0;
+                        Fused::Accepted
+                    })
+                }
+                Source::Telescope if self.in_acquisition_window() => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
                 Source::StarTracker | Source::Telescope => self.fuse_gated_sensor(*source, &mut dx, row),
             }
             .ok_or(EstimatorError::Singular { step })?;

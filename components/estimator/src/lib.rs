@@ -36,6 +36,7 @@
 
 #![warn(missing_docs)]
 
+mod acquisition;
 mod config;
 mod error;
 mod filter;

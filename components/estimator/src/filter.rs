@@ -301,14 +301,12 @@ impl Mekf {
         for (source, row) in rows.iter().flatten() {
             let fused = match source {
                 Source::Gyro => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
-                Source::Telescope if acquiring => {
-                    reset_line_of_sight(&mut self.p, &mut dx, row).map(|()| {
-                        self.acquisition_resets += 1;
-                        self.acquisition_step = Some(step);
-                        self.consecutive_rejections[1] = 0;
-                        Fused::Accepted
-                    })
-                }
+                Source::Telescope if acquiring => reset_line_of_sight(&mut self.p, &mut dx, row).map(|()| {
+                    self.acquisition_resets += 1;
+                    self.acquisition_step = Some(step);
+                    self.consecutive_rejections[1] = 0;
+                    Fused::Accepted
+                }),
                 Source::Telescope if self.in_acquisition_window() => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
                 Source::StarTracker | Source::Telescope => self.fuse_gated_sensor(*source, &mut dx, row),
             }

@@ -13,7 +13,9 @@ use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 /// about body y, across the tracker's −z boresight (10″ there, 60″ in roll).
 fn run(recover_after: u32) -> (f64, finepoint_estimator::Rejections) {
     let j = Matrix3::from_diagonal(&Vector3::new(0.041667, 0.083333, 0.108333));
-    let cfg = MekfConfig { gate_recovery_after: recover_after, ..Default::default() };
+    // The gate alone: an acquisition reset would take the first telescope
+    // sample whatever the tracker says (tests/acquisition.rs guards that).
+    let cfg = MekfConfig { gate_recovery_after: recover_after, acquisition_reset: false, ..Default::default() };
     let mut f = Mekf::new(SensorModel::paper_default(j, Vector3::x()), cfg, 1.0).unwrap();
     let m = Measurements {
         gyro_rad_s: Some(Vector3::zeros()),

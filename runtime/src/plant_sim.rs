@@ -18,7 +18,8 @@ use finepoint_msgs::SensorSample;
 use finepoint_plant::actuator::TorqueActuator;
 use finepoint_plant::attitude::{AttitudeState, RigidBody};
 use finepoint_plant::constants::ARCSEC_RAD;
-use finepoint_plant::disturbances::{total_torque_b_nm, DisturbanceInputs};
+use finepoint_plant::disturbances::total_torque_b_nm;
+use finepoint_plant::environment::EnvironmentTrack;
 use finepoint_plant::frames::{quat_from_rotation_vector, quat_to_wxyz};
 use finepoint_plant::orbit::{OrbitPropagator, OrbitState};
 use finepoint_plant::spacecraft::Spacecraft;
@@ -71,8 +72,7 @@ pub struct PlantSim {
     sc: Spacecraft,
     body: RigidBody,
     actuator: TorqueActuator,
-    orbit: OrbitPropagator,
-    jd0: f64,
+    env: EnvironmentTrack,
     att: AttitudeState,
     gyro: Gyro,
     star_tracker: StarTracker,
@@ -116,8 +116,12 @@ impl PlantSim {
         Ok(Self {
             body,
             actuator: TorqueActuator::new(scn.actuator.torque_limit_nm).map_err(|e| e.under("actuator"))?,
-            orbit: OrbitPropagator::new(OrbitState::from_elements(&scn.orbit.elements())),
-            jd0: scn.epoch()?.jd_utc(),
+            env: EnvironmentTrack::new(
+                OrbitPropagator::new(OrbitState::from_elements(&scn.orbit.elements())),
+                scn.epoch()?.jd_utc(),
+                scn.clock.period_s / scn.clock.steps_per_tick() as f64,
+                &scn.environment,
+            ),
             att,
             gyro: Gyro::new(&scn.gyro)?,
             star_tracker: StarTracker::new(&scn.star_tracker)?,
@@ -148,13 +152,8 @@ impl PlantSim {
         (self.tick as f64 * self.period_s * 1e9).round() as u64
     }
 
-    fn elapsed_s(&self) -> f64 {
-        self.orbit.t_s()
-    }
-
     fn disturbance(&self, q_bn: &UnitQuaternion<f64>) -> Vector3<f64> {
-        let jd = self.jd0 + self.elapsed_s() / 86_400.0;
-        total_torque_b_nm(&self.sc, &DisturbanceInputs::at(self.orbit.state(), jd, q_bn)).total()
+        total_torque_b_nm(&self.sc, &self.env.inputs(q_bn)).total()
     }
 
     /// Plant steps per control period.
@@ -219,7 +218,7 @@ impl PlantSim {
             let u = if i < switch_steps { self.held_applied_b_nm } else { applied };
             let tau = u + self.disturbance(&self.att.q_bn);
             self.att = self.body.step(&self.att, &tau, h);
-            self.orbit.step(h);
+            self.env.step();
             let w = if i + 1 == n { 0.5 } else { 1.0 };
             exposure += w * self.star_in_telescope(&self.att.q_bn);
             los_sq += self.los_err_sq(&self.att.q_bn);

@@ -6,6 +6,7 @@ use super::true_spacecraft::TrueSpacecraftConfig;
 use finepoint_controller::ControllerConfig;
 use finepoint_estimator::MekfConfig;
 use finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM;
+use finepoint_plant::environment::EnvironmentConfig;
 use finepoint_plant::orbit::KeplerElements;
 use finepoint_plant::spacecraft::SpacecraftConfig;
 use finepoint_plant::time::Epoch;
@@ -63,6 +64,9 @@ pub struct Scenario {
     /// Sensing-budget constants (for telescope noise of kind "budget").
     #[serde(default)]
     pub sensing_budget: SensingBudget,
+    /// How often the plant evaluates the slowly varying environment.
+    #[serde(default)]
+    pub environment: EnvironmentConfig,
     /// Estimator tuning.
     #[serde(default)]
     pub estimator: MekfConfig,
@@ -255,6 +259,7 @@ impl Scenario {
         self.star_tracker.validate().map_err(|e| e.under("star_tracker"))?;
         self.telescope.validate().map_err(|e| e.under("telescope"))?;
         self.sensing_budget.validate().map_err(|e| e.under("sensing_budget"))?;
+        self.environment.validate().map_err(|e| e.under("environment"))?;
         self.estimator.validate().map_err(|e| e.under("estimator"))?;
         self.controller.validate().map_err(|e| e.under("controller"))?;
         self.flight_model.validate().map_err(|e| e.under("flight_model"))?;

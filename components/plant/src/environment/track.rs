@@ -27,11 +27,13 @@ use serde::{Deserialize, Serialize};
 pub struct EnvironmentConfig {
     /// Interval between evaluations of density, Sun position, shadow and
     /// solar pressure, s, rounded to a whole number (≥ 1) of plant steps;
-    /// linear interpolation in between. Default 0.1 (10 plant steps): the
-    /// interpolation error is ≈ ρ̈Δt²/8, ≈ 1e-8 relative for the density of
-    /// an e = 0.03 orbit, and ≤ 1e-3 of the shadow factor's range in the
-    /// ≈ 10 s penumbra crossing; the measured effect on the pointing metrics
-    /// is in the README. 0 = every plant step (exact, as before).
+    /// linear interpolation in between. Default 0.1 (10 plant steps).
+    /// Measured along a 400 × 800 km orbit through an eclipse (the plant's
+    /// environment_track test): density within 2.5e-6 relative (the error
+    /// is first order in the interval, from the kinks of Harris–Priester's
+    /// piecewise-exponential table at its node heights), shadow factor
+    /// within 4e-4; at 1 s, 2.6e-5 and 1.1e-2. The effect on the pointing
+    /// metrics is in the README. 0 = every plant step (exact, as before).
     pub interval_s: f64,
 }
 

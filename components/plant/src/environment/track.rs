@@ -5,9 +5,10 @@
 //! steps every 10 ms. [`EnvironmentTrack`] owns the orbit propagator and
 //! evaluates those four at knots every `interval_s` (a whole number of
 //! plant steps), ahead of the spacecraft on a second propagator that takes
-//! the very same steps (so a knot's orbit state is bit-identical to the
-//! spacecraft's when it gets there), and interpolates them linearly in time
-//! between the knots around the current step. What depends on the attitude
+//! one RK4 step per knot interval (at 0.1 s its position differs from the
+//! 10 ms steps' by far less than a millimetre, nothing to the environment),
+//! and interpolates them linearly in time between the knots around the
+//! current step. What depends on the attitude
 //! or changes fast — position, velocity relative to the atmosphere, the
 //! body-frame directions — is exact at every step. With `interval_s` at or
 //! below the plant step every step is a knot: exactly the per-step
@@ -110,9 +111,7 @@ impl EnvironmentTrack {
         let steps_per_knot = cfg.steps_per_knot(step_s);
         let mut ahead = orbit.clone();
         let first = Knot::at(ahead.state(), jd0 + ahead.t_s() / 86_400.0, &atmosphere);
-        for _ in 0..steps_per_knot {
-            ahead.step(step_s);
-        }
+        ahead.step(step_s * steps_per_knot as f64);
         let next = Knot::at(ahead.state(), jd0 + ahead.t_s() / 86_400.0, &atmosphere);
         Self { orbit, ahead, atmosphere, jd0, step_s, steps_per_knot, since_knot: 0, knots: [first, next] }
     }
@@ -127,6 +126,11 @@ impl EnvironmentTrack {
         self.orbit.t_s()
     }
 
+    /// Interval between knots, s: one RK4 step of the look-ahead propagator.
+    fn knot_s(&self) -> f64 {
+        self.step_s * self.steps_per_knot as f64
+    }
+
     /// Plant steps between knots.
     pub fn steps_per_knot(&self) -> usize {
         self.steps_per_knot
@@ -138,9 +142,7 @@ impl EnvironmentTrack {
         self.since_knot += 1;
         if self.since_knot == self.steps_per_knot {
             self.since_knot = 0;
-            for _ in 0..self.steps_per_knot {
-                self.ahead.step(self.step_s);
-            }
+            self.ahead.step(self.knot_s());
             let next = Knot::at(self.ahead.state(), self.jd0 + self.ahead.t_s() / 86_400.0, &self.atmosphere);
             self.knots = [self.knots[1], next];
         }

@@ -83,14 +83,20 @@ pub struct MekfConfig {
     /// after 5 s of rejections, tried, made the 1e-3″ level of
     /// pointing-vs-sensing lose the star (README).
     pub acquisition_reset_after_s: f64,
-    /// After an acquisition reset, telescope samples are fused without the
-    /// χ² gate for this long, s (default 60; 0 = gated at once). In the
-    /// first minute the filter's rate and bias are star-tracker and gyro
-    /// class and its covariance too small for them, so a 0.999 gate rejected
-    /// good fine samples in runs of ten and the line of sight drifted away
-    /// between the gate's recoveries: the whole-run floor of
-    /// pointing-vs-sensing (README). Outliers in that window are fused.
-    pub acquisition_ungated_s: f64,
+    /// After an acquisition reset, for this long the telescope's χ² gate
+    /// allows for `acquisition_gate_floor_arcsec` more per angle, s
+    /// (default 60; 0 = the plain gate at once). In the first minute the
+    /// filter's rate and bias are gyro class and its covariance too small
+    /// for them, so the plain 0.999 gate rejected good fine samples in runs
+    /// of ten and the line of sight drifted away between the gate's
+    /// recoveries: the whole-run floor of pointing-vs-sensing (README).
+    pub acquisition_window_s: f64,
+    /// The acquisition window's extra 1σ per telescope angle in the gate's
+    /// test (not in the fusion), arcsec (default 1: a good sample within
+    /// ≈ 3.7″ of the prediction passes, a 30″ outlier does not). Tried
+    /// ungated instead: the same floor, but outliers in the first minute
+    /// were fused.
+    pub acquisition_gate_floor_arcsec: f64,
 }
 
 impl Default for MekfConfig {
@@ -110,7 +116,8 @@ impl Default for MekfConfig {
             transition_linear_max_rate_rad_s: 1e-4,
             acquisition_reset: true,
             acquisition_reset_after_s: 10.0,
-            acquisition_ungated_s: 60.0,
+            acquisition_window_s: 60.0,
+            acquisition_gate_floor_arcsec: 1.0,
         }
     }
 }
@@ -133,7 +140,8 @@ impl MekfConfig {
         finepoint_plant::validate::in_range("torque_model_uncertainty_pct", self.torque_model_uncertainty_pct, 0.0, 1000.0)?;
         finepoint_plant::validate::in_range("transition_linear_max_rate_rad_s", self.transition_linear_max_rate_rad_s, 0.0, 1.0)?;
         positive("acquisition_reset_after_s", self.acquisition_reset_after_s)?;
-        non_negative("acquisition_ungated_s", self.acquisition_ungated_s)?;
+        non_negative("acquisition_window_s", self.acquisition_window_s)?;
+        non_negative("acquisition_gate_floor_arcsec", self.acquisition_gate_floor_arcsec)?;
         Ok(())
     }
 }

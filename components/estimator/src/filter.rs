@@ -163,10 +163,10 @@ impl Mekf {
             && self.last_telescope_step.is_none_or(|k| (self.steps - k) as f64 * self.dt_s >= self.cfg.acquisition_reset_after_s)
     }
 
-    /// Whether telescope samples are still fused ungated after the last
-    /// acquisition reset (`acquisition_ungated_s`).
+    /// Whether the telescope's gate still allows for the acquisition floor after the last
+    /// acquisition reset (`acquisition_window_s`).
     fn in_acquisition_window(&self) -> bool {
-        self.acquisition_step.is_some_and(|k| ((self.steps - k) as f64) * self.dt_s < self.cfg.acquisition_ungated_s)
+        self.acquisition_step.is_some_and(|k| ((self.steps - k) as f64) * self.dt_s < self.cfg.acquisition_window_s)
     }
 
     /// Whether the first measurements have initialised the filter.
@@ -307,7 +307,6 @@ impl Mekf {
                     self.consecutive_rejections[1] = 0;
                     Fused::Accepted
                 }),
-                Source::Telescope if self.in_acquisition_window() => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
                 Source::StarTracker | Source::Telescope => self.fuse_gated_sensor(*source, &mut dx, row),
             }
             .ok_or(EstimatorError::Singular { step })?;
@@ -328,7 +327,11 @@ impl Mekf {
     fn fuse_gated_sensor(&mut self, source: Source, dx: &mut SMatrix<f64, N, 1>, row: &Row) -> Option<Fused> {
         let telescope = source == Source::Telescope;
         let (gate_d2, i) = if telescope { (self.gates.telescope_d2, 1) } else { (self.gates.star_tracker_d2, 0) };
-        let mut fused = fuse_gated(&mut self.p, dx, row, gate_d2)?;
+        let mut fused = if telescope && self.in_acquisition_window() {
+            self.fuse_acquiring(dx, row, gate_d2)?
+        } else {
+            fuse_gated(&mut self.p, dx, row, gate_d2)?
+        };
         let recover = self.cfg.gate_recovery_after;
         let recovered = fused == Fused::Rejected && recover > 0 && self.consecutive_rejections[i] >= recover;
         if recovered {
@@ -350,6 +353,23 @@ impl Mekf {
         *flag = rejected;
         *flag_recovered = recovered;
         Some(fused)
+    }
+
+    /// The acquisition window's telescope gate: the χ² test is taken with
+    /// `acquisition_gate_floor_arcsec` added in quadrature to the noise of
+    /// each angle (on a trial copy), and a sample that passes it is fused
+    /// with its own noise.
+    fn fuse_acquiring(&mut self, dx: &mut SMatrix<f64, N, 1>, row: &Row, gate_d2: f64) -> Option<Fused> {
+        let floor_rad = self.cfg.acquisition_gate_floor_arcsec * finepoint_plant::constants::ARCSEC_RAD;
+        let mut wide = *row;
+        for i in 0..2 {
+            wide.r[(i, i)] += floor_rad * floor_rad;
+        }
+        let (mut p_trial, mut dx_trial) = (self.p, *dx);
+        match fuse_gated(&mut p_trial, &mut dx_trial, &wide, gate_d2)? {
+            Fused::Rejected => Some(Fused::Rejected),
+            Fused::Accepted => fuse_gated(&mut self.p, dx, row, f64::INFINITY),
+        }
     }
 
     /// Move the error estimate into the nominal state.

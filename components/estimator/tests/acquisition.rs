@@ -129,3 +129,26 @@ fn a_returning_star_is_acquired_again() {
     let e = attitude_error_rad(&f.estimate().q_bn, &q_true);
     assert!(e.y.hypot(e.z) > 3.0 * ARCSEC_RAD);
 }
+
+/// The step after acquisition, with the telescope `offset_arcsec` off the
+/// truth in pitch: was that sample rejected?
+fn second_sample_rejected(cfg: MekfConfig, offset_arcsec: f64) -> bool {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let q_true = UnitQuaternion::rotation_between(&Vector3::x(), &star_n()).unwrap();
+    let mut f = filter(cfg);
+    let tel = telescope(&q_true, &mut rng);
+    f.step(&sample(&q_true, Some(tel), &mut rng)).unwrap();
+    let [y, z] = telescope(&q_true, &mut rng);
+    f.step(&sample(&q_true, Some([y, z + offset_arcsec * ARCSEC_RAD]), &mut rng)).unwrap();
+    f.last_rejected().telescope
+}
+
+#[test]
+fn the_acquisition_window_widens_the_gate_but_still_rejects_outliers() {
+    // 2″ is ≈ 7σ of the filter's one-second prediction (gyro-class rate):
+    // the plain gate rejects it, the acquisition window's 1″ floor does not.
+    assert!(!second_sample_rejected(MekfConfig::default(), 2.0));
+    assert!(second_sample_rejected(MekfConfig { acquisition_window_s: 0.0, ..MekfConfig::default() }, 2.0));
+    // A 30″ outlier is 30σ of the floor: rejected in the window too.
+    assert!(second_sample_rejected(MekfConfig::default(), 30.0));
+}

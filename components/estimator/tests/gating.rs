@@ -23,7 +23,7 @@ fn spec(seed: u64, telescope_p: f64, star_tracker_p: f64) -> RunSpec {
     s.cfg = MekfConfig {
         telescope_gate_probability: telescope_p,
         star_tracker_gate_probability: star_tracker_p,
-        // The gate alone: no acquisition reset and its ungated first minute
+        // The gate alone: no acquisition reset and its widened first minute
         // (tests/acquisition.rs guards those).
         acquisition_reset: false,
         ..Default::default()

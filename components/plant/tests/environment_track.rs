@@ -67,3 +67,12 @@ fn interpolated_environment_is_within_its_bounds() {
         assert!(rho_err > 0.0, "interpolated, not exact");
     }
 }
+
+#[test]
+fn the_interval_is_validated_by_name() {
+    for bad in [-0.1, 10.5, f64::NAN] {
+        let e = EnvironmentConfig { interval_s: bad }.validate().unwrap_err().to_string();
+        assert!(e.contains("interval_s") && e.contains("[0, 10]"), "{e}");
+    }
+    assert!(EnvironmentConfig { interval_s: 10.0 }.validate().is_ok());
+}

@@ -18,7 +18,7 @@ use crate::disturbances::{solar_pressure_n_m2, DisturbanceInputs};
 use crate::environment::{shadow_factor, sun_position_eci_m, HarrisPriester};
 use crate::frames::inertial_to_body;
 use crate::orbit::{OrbitPropagator, OrbitState};
-use crate::validate::{non_negative, ConfigError};
+use crate::validate::{in_range, ConfigError};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -34,7 +34,8 @@ pub struct EnvironmentConfig {
     /// is first order in the interval, from the kinks of Harris–Priester's
     /// piecewise-exponential table at its node heights), shadow factor
     /// within 4e-4; at 1 s, 2.6e-5 and 1.1e-2. The effect on the pointing
-    /// metrics is in the README. 0 = every plant step (exact, as before).
+    /// metrics is in the README. 0 = every plant step (exact, as before);
+    /// at most 10.
     pub interval_s: f64,
 }
 
@@ -45,9 +46,10 @@ impl Default for EnvironmentConfig {
 }
 
 impl EnvironmentConfig {
-    /// Reject a negative or non-finite interval.
+    /// Reject an interval outside [0, 10] s (the look-ahead takes one RK4
+    /// step per interval; at 10 s its error is far below a metre).
     pub fn validate(&self) -> Result<(), ConfigError> {
-        non_negative("interval_s", self.interval_s)?;
+        in_range("interval_s", self.interval_s, 0.0, 10.0)?;
         Ok(())
     }
 

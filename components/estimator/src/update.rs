@@ -109,7 +109,6 @@ pub enum Fused {
 /// distance, without a k × k inverse. Returns `None` when the noise
 /// covariance or an innovation variance is not positive.
 pub fn fuse_gated(p: &mut SMatrix<f64, N, N>, dx: &mut SMatrix<f64, N, 1>, row: &Row, gate_d2: f64) -> Option<Fused> {
-    let eye = SMatrix::<f64, N, N>::identity();
     let k = row.len;
     let l = row.r.cholesky()?.l();
     // Whiten by forward substitution: z′ = L⁻¹ z, H′ = L⁻¹ H, R′ = I.
@@ -136,8 +135,11 @@ pub fn fuse_gated(p: &mut SMatrix<f64, N, N>, dx: &mut SMatrix<f64, N, 1>, row: 
         let innovation = z[i] - (h[i] * dx_trial)[0];
         d2 += innovation * innovation / s;
         dx_trial += gain * innovation;
-        let ikh = eye - gain * h[i];
-        let pn = ikh * p_trial * ikh.transpose() + gain * gain.transpose();
+        // Joseph form (I − k h) P (I − k h)ᵀ + k kᵀ (R′ = 1), the two
+        // products with I − k h done as rank-1 updates: A = P − k (h P),
+        // then A − (A hᵀ) kᵀ — the same congruence, O(n²) instead of O(n³).
+        let a = p_trial - gain * (h[i] * p_trial);
+        let pn = a - (a * h[i].transpose()) * gain.transpose() + gain * gain.transpose();
         p_trial = 0.5 * (pn + pn.transpose());
     }
     if d2 > gate_d2 {
@@ -173,6 +175,24 @@ mod tests {
         let nu = nalgebra::Vector3::from_fn(|i, _| row.residual[i]) - h * dx;
         let s = h * p * h.transpose() + r;
         nu.dot(&(s.try_inverse().unwrap() * nu))
+    }
+
+    #[test]
+    fn rank_one_joseph_equals_the_explicit_products() {
+        let (p0, dx0, mut row) = setup();
+        row.len = 1;
+        row.r = Matrix3::identity() * 2.5e-6;
+        let (mut p, mut dx) = (p0, dx0);
+        assert_eq!(fuse_gated(&mut p, &mut dx, &row, f64::INFINITY), Some(Fused::Accepted));
+        // (I − K H) P (I − K H)ᵀ + K R Kᵀ with the optimal K, as products.
+        let h = row.h[0];
+        let r = row.r[(0, 0)];
+        let s = (h * p0 * h.transpose())[0] + r;
+        let k = p0 * h.transpose() / s;
+        let ikh = SMatrix::<f64, N, N>::identity() - k * h;
+        let want = ikh * p0 * ikh.transpose() + k * k.transpose() * r;
+        assert!((p - want).norm() < 1e-12 * want.norm(), "{:e}", (p - want).norm() / want.norm());
+        assert!((dx - (dx0 + k * (row.residual[0] - (h * dx0)[0]))).norm() < 1e-12 * dx.norm());
     }
 
     #[test]

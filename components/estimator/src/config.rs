@@ -63,7 +63,8 @@ pub struct MekfConfig {
     /// discretisation. Default 1e-4 (≈ 21″/s at 1 s): the neglected term is
     /// of relative size (‖ω̂‖·dt)² ≤ 1e-8, and ≈ 1e-11 in fine pointing
     /// (‖ω̂‖ ≈ 2e-6 rad/s); its measured effect on the pointing metrics is
-    /// in the README. 0 = exact every period (as before, bit-identical).
+    /// in the README. 0 = Van Loan every period (the discretisation as before,
+    /// bit for bit).
     pub transition_linear_max_rate_rad_s: f64,
     /// Acquisition: the first valid telescope sample (and the first after
     /// `acquisition_reset_after_s` without one) is not gated and fused but

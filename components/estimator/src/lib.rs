@@ -12,7 +12,11 @@
 //! Measurements: gyro (ω + b), star tracker (attitude), telescope (two
 //! line-of-sight angles; a sample flagged invalid is skipped), the star
 //! tracker and the telescope each behind a χ² innovation gate. Joseph-form
-//! covariance update, symmetrised every step.
+//! covariance update, symmetrised every step. The first valid telescope
+//! sample (and the first after a loss) sets the line of sight from the
+//! telescope alone, then a widened gate for a minute (`acquisition`);
+//! Φ and Q_d come from a first-order expansion in the body rate,
+//! precomputed once ([`Transition`]).
 //!
 //! ```
 //! use finepoint_estimator::{Mekf, MekfConfig, Measurements, Rejections, SensorModel, TorqueInput};

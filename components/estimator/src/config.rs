@@ -56,6 +56,48 @@ pub struct MekfConfig {
     /// unknown misalignment, an overconfident covariance — otherwise rejects
     /// that sensor for good.
     pub gate_recovery_after: u32,
+    /// Below this estimated body rate (norm, rad/s) the period's Φ and
+    /// Q_d are the first-order expansion in ω̂ about ω = 0, precomputed
+    /// when the filter is built, instead of Van Loan's 30 × 30 matrix
+    /// exponential every period (module `transition`); above it, the exact
+    /// discretisation. Default 1e-4 (≈ 21″/s at 1 s): the neglected term is
+    /// of relative size (‖ω̂‖·dt)² ≤ 1e-8, and ≈ 1e-11 in fine pointing
+    /// (‖ω̂‖ ≈ 2e-6 rad/s); its measured effect on the pointing metrics is
+    /// in the README. 0 = Van Loan every period (the discretisation as before,
+    /// bit for bit).
+    pub transition_linear_max_rate_rad_s: f64,
+    /// Acquisition: the first valid telescope sample (and the first after
+    /// `acquisition_reset_after_s` without one) is not gated and fused but
+    /// sets the two cross-boresight attitude errors from the telescope alone
+    /// (their prior knowledge, star-tracker class, discarded; variance
+    /// σ²_tel for an instantaneous sample on the boresight, module
+    /// `acquisition`). Default true. Measured on pointing-vs-sensing it
+    /// changes nothing there (the first sample's update already takes the
+    /// line of sight to σ_tel; the whole-run floor comes from telescope
+    /// rejections in the first minute, README); it matters after a loss,
+    /// when the gate would reject the returning star.
+    pub acquisition_reset: bool,
+    /// Guide-star loss that makes the next valid telescope sample an
+    /// acquisition reset again: this long without a valid telescope sample,
+    /// s (default 10). Samples the χ² gate rejects do not count as a loss
+    /// (the gate's recovery, `gate_recovery_after`, handles those): a reset
+    /// after 5 s of rejections, tried, made the 1e-3″ level of
+    /// pointing-vs-sensing lose the star (README).
+    pub acquisition_reset_after_s: f64,
+    /// After an acquisition reset, for this long the telescope's χ² gate
+    /// allows for `acquisition_gate_floor_arcsec` more per angle, s
+    /// (default 60; 0 = the plain gate at once). In the first minute the
+    /// filter's rate and bias are gyro class and its covariance too small
+    /// for them, so the plain 0.999 gate rejected good fine samples in runs
+    /// of ten and the line of sight drifted away between the gate's
+    /// recoveries: the whole-run floor of pointing-vs-sensing (README).
+    pub acquisition_window_s: f64,
+    /// The acquisition window's extra 1σ per telescope angle in the gate's
+    /// test (not in the fusion), arcsec (default 1: a good sample within
+    /// ≈ 3.7″ of the prediction passes, a 30″ outlier does not). Tried
+    /// ungated instead: the same floor, but outliers in the first minute
+    /// were fused.
+    pub acquisition_gate_floor_arcsec: f64,
 }
 
 impl Default for MekfConfig {
@@ -72,6 +114,11 @@ impl Default for MekfConfig {
             star_tracker_gate_probability: 0.999,
             torque_model_uncertainty_pct: 0.0,
             gate_recovery_after: 10,
+            transition_linear_max_rate_rad_s: 1e-4,
+            acquisition_reset: true,
+            acquisition_reset_after_s: 10.0,
+            acquisition_window_s: 60.0,
+            acquisition_gate_floor_arcsec: 1.0,
         }
     }
 }
@@ -92,6 +139,10 @@ impl MekfConfig {
         gate_probability("telescope_gate_probability", self.telescope_gate_probability)?;
         gate_probability("star_tracker_gate_probability", self.star_tracker_gate_probability)?;
         finepoint_plant::validate::in_range("torque_model_uncertainty_pct", self.torque_model_uncertainty_pct, 0.0, 1000.0)?;
+        finepoint_plant::validate::in_range("transition_linear_max_rate_rad_s", self.transition_linear_max_rate_rad_s, 0.0, 1.0)?;
+        positive("acquisition_reset_after_s", self.acquisition_reset_after_s)?;
+        non_negative("acquisition_window_s", self.acquisition_window_s)?;
+        non_negative("acquisition_gate_floor_arcsec", self.acquisition_gate_floor_arcsec)?;
         Ok(())
     }
 }

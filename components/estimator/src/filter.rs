@@ -1,10 +1,12 @@
 //! The MEKF state, its propagation and its initialisation.
 
+use crate::acquisition::reset_line_of_sight;
 use crate::config::{MekfConfig, SensorModel};
 use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 use crate::input::TorqueInput;
-use crate::model::{constant_acceleration_noise, discretize, error_dynamics, N};
+use crate::model::{constant_acceleration_noise, N};
+use crate::transition::Transition;
 use crate::update::{fuse_gated, Fused, Row};
 use finepoint_plant::attitude::{AttitudeState, RigidBody};
 use finepoint_plant::validate::{positive, ConfigError};
@@ -60,6 +62,14 @@ pub struct Mekf {
     exposure_mean_b: Option<Vector3<f64>>,
     /// Consecutive rejections of [star tracker, telescope].
     consecutive_rejections: [u32; 2],
+    /// Φ(ω̂) and Q_d(ω̂) of one period.
+    transition: Transition,
+    /// Step of the last valid telescope sample, fused or not (`None`: never).
+    last_telescope_step: Option<u64>,
+    /// Acquisition resets applied since the filter was built.
+    acquisition_resets: u64,
+    /// Step of the last acquisition reset (`None`: none yet).
+    acquisition_step: Option<u64>,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -94,6 +104,15 @@ impl Mekf {
             star_tracker_d2: chi_square_threshold(3, cfg.star_tracker_gate_probability).expect("validated probability"),
             telescope_d2: chi_square_threshold(2, cfg.telescope_gate_probability).expect("validated probability"),
         };
+        let q_diag = [
+            0.0,
+            cfg.rate_noise_rad_s_per_rts.powi(2),
+            model.gyro_sigma_u.powi(2),
+            cfg.torque_noise_nm_per_rts.powi(2),
+            cfg.torque_rate_noise_nm_s_per_rts.powi(2),
+        ];
+        let transition =
+            Transition::new(&model.inertia_b_kg_m2, &inertia_inv, q_diag, dt_s, cfg.transition_linear_max_rate_rad_s);
         Ok(Self {
             model,
             cfg,
@@ -109,6 +128,10 @@ impl Mekf {
             last_rejected: RejectedFlags::default(),
             exposure_mean_b: None,
             consecutive_rejections: [0; 2],
+            transition,
+            last_telescope_step: None,
+            acquisition_resets: 0,
+            acquisition_step: None,
         })
     }
 
@@ -125,6 +148,25 @@ impl Mekf {
     /// Which measurements the χ² gate rejected in the last step.
     pub fn last_rejected(&self) -> RejectedFlags {
         self.last_rejected
+    }
+
+    /// Telescope samples applied as an acquisition reset of the line of
+    /// sight (the first valid one, and the first after each loss of
+    /// `acquisition_reset_after_s`), see `MekfConfig::acquisition_reset`.
+    pub fn acquisition_resets(&self) -> u64 {
+        self.acquisition_resets
+    }
+
+    /// Whether the next valid telescope sample is an acquisition reset.
+    fn acquiring(&self) -> bool {
+        self.cfg.acquisition_reset
+            && self.last_telescope_step.is_none_or(|k| (self.steps - k) as f64 * self.dt_s >= self.cfg.acquisition_reset_after_s)
+    }
+
+    /// Whether the telescope's gate still allows for the acquisition floor after the last
+    /// acquisition reset (`acquisition_window_s`).
+    fn in_acquisition_window(&self) -> bool {
+        self.acquisition_step.is_some_and(|k| ((self.steps - k) as f64) * self.dt_s < self.cfg.acquisition_window_s)
     }
 
     /// Whether the first measurements have initialised the filter.
@@ -179,19 +221,7 @@ impl Mekf {
     /// (in its two stretches, the configured RK4 sub-steps shared between
     /// them), and the covariance, which does not depend on the command.
     fn propagate(&mut self, input: &TorqueInput) {
-        let (f, qc) = error_dynamics(
-            &self.model.inertia_b_kg_m2,
-            &self.inertia_inv,
-            &self.x.omega_b_rad_s,
-            [
-                0.0,
-                self.cfg.rate_noise_rad_s_per_rts.powi(2),
-                self.model.gyro_sigma_u.powi(2),
-                self.cfg.torque_noise_nm_per_rts.powi(2),
-                self.cfg.torque_rate_noise_nm_s_per_rts.powi(2),
-            ],
-        );
-        let (phi, qd) = discretize(&f, &qc, self.dt_s);
+        let (phi, qd) = self.transition.at(&self.x.omega_b_rad_s);
         let mut s = AttitudeState { q_bn: self.x.q_bn, omega_b_rad_s: self.x.omega_b_rad_s };
         let star_b = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&self.model.guide_star_n);
         // Trapezoidal mean of the star direction over the period (the exposure).
@@ -238,6 +268,7 @@ impl Mekf {
         self.last_rejected = RejectedFlags::default();
         m.commanded_torque.check(self.dt_s, step)?;
         let mut rows: [Option<(Source, Row)>; 3] = [None; 3];
+        let mut acquiring = false;
         if !self.initialised {
             if !self.initialise(m) {
                 return Ok(&self.x);
@@ -254,6 +285,9 @@ impl Mekf {
             }
         }
         if let Some(los) = m.telescope_los_rad {
+            // Acquisition is decided before this sample counts as seen.
+            acquiring = self.acquiring();
+            self.last_telescope_step = Some(step);
             // Before the first propagation the sample is instantaneous.
             let exposure = self.exposure_mean_b.map(|s_b| (s_b, self.dt_s));
             let row = Row::telescope(&self.x, &self.model.guide_star_n, los, self.model.telescope_sigma_rad, exposure);
@@ -267,6 +301,12 @@ impl Mekf {
         for (source, row) in rows.iter().flatten() {
             let fused = match source {
                 Source::Gyro => fuse_gated(&mut self.p, &mut dx, row, f64::INFINITY),
+                Source::Telescope if acquiring => reset_line_of_sight(&mut self.p, &mut dx, row).map(|()| {
+                    self.acquisition_resets += 1;
+                    self.acquisition_step = Some(step);
+                    self.consecutive_rejections[1] = 0;
+                    Fused::Accepted
+                }),
                 Source::StarTracker | Source::Telescope => self.fuse_gated_sensor(*source, &mut dx, row),
             }
             .ok_or(EstimatorError::Singular { step })?;
@@ -287,7 +327,11 @@ impl Mekf {
     fn fuse_gated_sensor(&mut self, source: Source, dx: &mut SMatrix<f64, N, 1>, row: &Row) -> Option<Fused> {
         let telescope = source == Source::Telescope;
         let (gate_d2, i) = if telescope { (self.gates.telescope_d2, 1) } else { (self.gates.star_tracker_d2, 0) };
-        let mut fused = fuse_gated(&mut self.p, dx, row, gate_d2)?;
+        let mut fused = if telescope && self.in_acquisition_window() {
+            self.fuse_acquiring(dx, row, gate_d2)?
+        } else {
+            fuse_gated(&mut self.p, dx, row, gate_d2)?
+        };
         let recover = self.cfg.gate_recovery_after;
         let recovered = fused == Fused::Rejected && recover > 0 && self.consecutive_rejections[i] >= recover;
         if recovered {
@@ -309,6 +353,23 @@ impl Mekf {
         *flag = rejected;
         *flag_recovered = recovered;
         Some(fused)
+    }
+
+    /// The acquisition window's telescope gate: the χ² test is taken with
+    /// `acquisition_gate_floor_arcsec` added in quadrature to the noise of
+    /// each angle (on a trial copy), and a sample that passes it is fused
+    /// with its own noise.
+    fn fuse_acquiring(&mut self, dx: &mut SMatrix<f64, N, 1>, row: &Row, gate_d2: f64) -> Option<Fused> {
+        let floor_rad = self.cfg.acquisition_gate_floor_arcsec * finepoint_plant::constants::ARCSEC_RAD;
+        let mut wide = *row;
+        for i in 0..2 {
+            wide.r[(i, i)] += floor_rad * floor_rad;
+        }
+        let (mut p_trial, mut dx_trial) = (self.p, *dx);
+        match fuse_gated(&mut p_trial, &mut dx_trial, &wide, gate_d2)? {
+            Fused::Rejected => Some(Fused::Rejected),
+            Fused::Accepted => fuse_gated(&mut self.p, dx, row, f64::INFINITY),
+        }
     }
 
     /// Move the error estimate into the nominal state.

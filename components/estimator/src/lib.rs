@@ -12,7 +12,11 @@
 //! Measurements: gyro (ω + b), star tracker (attitude), telescope (two
 //! line-of-sight angles; a sample flagged invalid is skipped), the star
 //! tracker and the telescope each behind a χ² innovation gate. Joseph-form
-//! covariance update, symmetrised every step.
+//! covariance update, symmetrised every step. The first valid telescope
+//! sample (and the first after a loss) sets the line of sight from the
+//! telescope alone, then a widened gate for a minute (`acquisition`);
+//! Φ and Q_d come from a first-order expansion in the body rate,
+//! precomputed once ([`Transition`]).
 //!
 //! ```
 //! use finepoint_estimator::{Mekf, MekfConfig, Measurements, Rejections, SensorModel, TorqueInput};
@@ -36,12 +40,14 @@
 
 #![warn(missing_docs)]
 
+mod acquisition;
 mod config;
 mod error;
 mod filter;
 mod gate;
 mod input;
 mod model;
+mod transition;
 mod update;
 
 pub use config::{MekfConfig, SensorModel};
@@ -50,3 +56,4 @@ pub use filter::{Measurements, Mekf, StateEstimate};
 pub use gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 pub use input::TorqueInput;
 pub use model::{discretize, error_dynamics, N};
+pub use transition::Transition;

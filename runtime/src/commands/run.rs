@@ -284,10 +284,11 @@ fn print_summary(s: &RunSummary) {
         g.initial_bias_deg_per_h[2]
     );
     let p = &s.pointing;
-    println!(
-        "  RMS LOS error             {:.4}″ (whole run)   {:.4}″ (after {} s)",
-        s.rms_los_arcsec, s.rms_los_settled_arcsec, p.settled_after_s
-    );
+    let settled = match p.settled_ticks {
+        0 => format!("— (no tick after {} s)", p.settled_after_s),
+        _ => format!("{:.4}″ (after {} s)", s.rms_los_settled_arcsec, p.settled_after_s),
+    };
+    println!("  RMS LOS error             {:.4}″ (whole run)   {settled}", s.rms_los_arcsec);
     println!(
         "  settled LOS error         p95 {:.4}″  p99 {:.4}″  max {:.4}″  ({} ticks; whole-run max {:.4}″)",
         p.p95_los_arcsec, p.p99_los_arcsec, p.max_los_arcsec, p.settled_ticks, p.max_los_whole_arcsec

@@ -110,6 +110,11 @@ pub const KEYS: &[KeyDoc] = &[
     k("estimator.star_tracker_gate_probability", "", "χ² gate: probability that a good star-tracker sample passes, (0, 1]"),
     k("estimator.torque_model_uncertainty_pct", "%", "1σ relative error of the modelled acceleration of the commanded torque"),
     k("estimator.gate_recovery_after", "samples", "after this many rejections in a row a sensor's next sample is fused anyway (0 never)"),
+    k("estimator.transition_linear_max_rate_rad_s", "rad/s", "below this estimated rate Φ and Q_d use their precomputed first-order expansion (0: Van Loan every period)"),
+    k("estimator.acquisition_reset", "", "the first valid telescope sample (and the first after a loss) sets the line of sight from the telescope alone"),
+    k("estimator.acquisition_reset_after_s", "s", "this long without a valid telescope sample makes the next one an acquisition again"),
+    k("estimator.acquisition_window_s", "s", "after an acquisition the telescope gate is widened for this long"),
+    k("estimator.acquisition_gate_floor_arcsec", "″", "how much the acquisition window widens the telescope gate, per angle"),
     k("controller.kind", "", "\"mpc\" (QP on clarabel) or \"lqr\" (infinite-horizon LQR, no QP; horizon, solver and max_iterations then unused)"),
     k("controller.horizon", "ticks", "MPC prediction horizon N, 10–100"),
     k("controller.attitude_ref_arcsec", "″", "Bryson reference of the attitude error: Q_θ = 1/θ_ref²"),
@@ -133,6 +138,9 @@ pub const KEYS: &[KeyDoc] = &[
     opt("timing.controller_nan_at_tick", "tick", "test knob: the command of this tick carries a NaN torque", "100"),
     k("timing.peer_timeout_s", "s", "wall-clock time a peer may stay silent before the run fails"),
     k("timing.max_consecutive_misses", "ticks", "paced mode: the run fails after this many deadline misses in a row"),
+    k("environment.interval_s", "s", "the slowly varying environment (density, Sun, shadow) is evaluated this often and interpolated (0: every plant step)"),
+    k("report.settled_after_s", "s", "the summary's settled figures are taken from this simulated time on"),
+    k("report.settle_threshold_arcsec", "″", "settling time = first instant after which the LOS error stays below this"),
 ];
 
 /// Each scenario section and the Rust type whose doc comments document it
@@ -153,6 +161,8 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("controller", "finepoint_controller::ControllerConfig"),
     ("flight_model", "finepoint_runtime::scenario::FlightModelConfig"),
     ("timing", "finepoint_runtime::scenario::TimingConfig"),
+    ("environment", "finepoint_plant::environment::EnvironmentConfig"),
+    ("report", "finepoint_runtime::scenario::ReportConfig"),
 ];
 
 /// The documentation of `key` (dotted; an array index `[i]` is ignored).

@@ -146,3 +146,22 @@ fn an_implausible_value_is_warned_about_with_what_was_meant() {
     assert_eq!(t.matches("warning:").count(), 1, "{t}");
     let _ = dir;
 }
+
+#[test]
+fn an_mpc_key_under_the_lqr_law_is_warned_about_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |cfg: &str, set: &[&str]| {
+        let out = dir.path().join("o");
+        let mut a = vec!["run", cfg, "--transport", "inproc", "--set", "clock.duration_s=5", "--out", out.to_str().unwrap()];
+        for s in set {
+            a.extend_from_slice(&["--set", s]);
+        }
+        let o = finepoint(&a);
+        assert!(o.status.success(), "{}", text(&o));
+        String::from_utf8_lossy(&o.stderr).matches("applies to the MPC only").count()
+    };
+    assert_eq!(run("configs/lqr-baseline.toml", &["controller.horizon=30"]), 1);
+    assert_eq!(run("configs/lqr-baseline.toml", &["controller.max_iterations=30"]), 1);
+    assert_eq!(run("configs/lqr-baseline.toml", &[]), 0, "the shipped LQR scenario sets no MPC key");
+    assert_eq!(run("configs/paper-demo.toml", &["controller.horizon=30"]), 0, "the MPC reads its horizon");
+}

@@ -4,7 +4,7 @@
 
 use super::locate::KeyMap;
 use super::overrides::{apply_overrides, Override};
-use super::plausible::warnings;
+use super::plausible::{inapplicable, warnings};
 use super::reference::unit_of;
 use super::Scenario;
 use finepoint_plant::validate::ConfigError;
@@ -58,7 +58,8 @@ pub fn load_scenario_with(path: &Path, overrides: &[Override]) -> Result<Scenari
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read { path: path.to_path_buf(), source })?;
     let scn = parse_scenario_with(&text, path, overrides)?;
     let keys = KeyMap::new(&text);
-    for w in warnings(&scn) {
+    let resolved = resolve_table(&text, path, overrides)?;
+    for w in warnings(&scn).into_iter().chain(inapplicable(&scn, &resolved)) {
         let at = where_is(&keys, overrides, &w.key, false);
         eprintln!("warning: {}{at}: {}", path.display(), w.message);
     }

@@ -21,7 +21,7 @@ pub use flight_model::{streams as flight_model_streams, FlightModel, FlightModel
 pub use load::{load_scenario, load_scenario_with, parse_scenario, parse_scenario_with, resolve_table, ScenarioError};
 pub use locate::KeyMap;
 pub use overrides::{apply_overrides, parse_overrides, Override};
-pub use plausible::{warnings, Warning};
+pub use plausible::{inapplicable, warnings, Warning, MPC_ONLY_KEYS};
 pub use report::ReportConfig;
 pub use timing::{check_tick_count, ApplyCommand, TimingConfig, MAX_TICKS};
 pub use true_spacecraft::TrueSpacecraftConfig;

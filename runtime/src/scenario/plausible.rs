@@ -18,6 +18,28 @@ fn warn(out: &mut Vec<Warning>, key: &str, message: String) {
     out.push(Warning { key: key.to_string(), message: format!("`{key}` {message}") });
 }
 
+/// The `[controller]` keys that only the MPC reads.
+pub const MPC_ONLY_KEYS: [&str; 4] = ["horizon", "solver", "max_iterations", "accept_almost_solved"];
+
+/// Keys the file (or a `--set`) gives that do not apply to what runs: the
+/// MPC's settings under `controller.kind = "lqr"`. `resolved` is the TOML
+/// table after overrides.
+pub fn inapplicable(scn: &Scenario, resolved: &toml::Table) -> Vec<Warning> {
+    let mut out = Vec::new();
+    if scn.controller.kind != finepoint_controller::ControllerKind::Lqr {
+        return out;
+    }
+    let Some(ctl) = resolved.get("controller").and_then(|c| c.as_table()) else { return out };
+    for key in MPC_ONLY_KEYS.iter().filter(|k| ctl.contains_key(**k)) {
+        warn(
+            &mut out,
+            &format!("controller.{key}"),
+            "applies to the MPC only: `controller.kind` = \"lqr\" runs the LQR law (no QP), so it is ignored; remove it or set kind = \"mpc\"".to_string(),
+        );
+    }
+    out
+}
+
 /// Every unlikely value of `scn`.
 pub fn warnings(scn: &Scenario) -> Vec<Warning> {
     let mut out = Vec::new();

@@ -117,3 +117,62 @@ fn bad_scenarios_name_file_and_key() {
     assert_eq!(missing.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&missing.stderr).contains("does-not-exist.toml"));
 }
+
+#[test]
+fn a_run_shorter_than_the_settled_window_says_so_instead_of_reporting_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = finepoint(&[
+        "run",
+        "configs/paper-demo.toml",
+        "--transport",
+        "inproc",
+        "--set",
+        "clock.duration_s=30",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--json",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert_eq!(err.matches("report.settled_after_s").count(), 1, "one warning: {err}");
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(s["rms_los_settled_arcsec"].is_null(), "{}", s["rms_los_settled_arcsec"]);
+    assert!(s["estimator"]["rms_los_knowledge_settled_arcsec"].is_null());
+    assert_eq!(s["pointing"]["settled_ticks"], 0);
+    assert!(s["pointing"]["max_los_whole_arcsec"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_run_refused_before_its_first_tick_leaves_no_temporary_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("run.fplog");
+    let out = finepoint(&[
+        "run",
+        "configs/paper-demo.toml",
+        "--mode",
+        "paced",
+        "--speedup",
+        "1e9",
+        "--record",
+        log.to_str().unwrap(),
+        "--out",
+        dir.path().join("out").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    let left: Vec<_> = walk(dir.path());
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+/// Every file under `dir`.
+fn walk(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut out = vec![];
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(walk(&p));
+        } else {
+            out.push(p);
+        }
+    }
+    out
+}

@@ -39,7 +39,7 @@ fn sigint_stops_a_campaign_and_keeps_the_finished_trials() {
     let took = sent.elapsed();
     assert_eq!(status.code(), Some(130), "{err}");
     assert!(took < Duration::from_secs(2), "took {took:?} to stop");
-    assert!(err.contains("campaign interrupted"), "{err}");
+    assert!(err.contains("campaign interrupted") && err.contains("interrupted by SIGINT/SIGTERM"), "{err}");
     let done = lines(&out.join("trials.jsonl"));
     assert!(done > 0 && done < 50_000, "{done} trials written");
     let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("campaign.json")).unwrap()).unwrap();
@@ -100,4 +100,6 @@ fn sigint_stops_the_disturbance_spectrum_and_writes_the_trials_done() {
     assert!(rows > 1 && rows < 100_001, "{rows} rows");
     let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["trials"].as_u64(), Some(rows as u64 - 1), "{s}");
+    assert_eq!(s["trials_requested"].as_u64(), Some(100_000), "{s}");
+    assert_eq!(s["interrupted"], true, "{s}");
 }

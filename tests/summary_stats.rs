@@ -42,6 +42,7 @@ fn streamed_figures_equal_those_of_the_kept_ticks() {
         assert!((got - want).abs() <= 2e-3 * want + 1e-6, "p{q}: {got} vs {want}");
     }
     assert_eq!(p.max_los_arcsec, *sorted.last().unwrap());
+    assert!(p.p95_los_arcsec <= p.p99_los_arcsec && p.p99_los_arcsec <= p.max_los_arcsec, "{p:?}");
     assert_eq!(p.max_los_whole_arcsec, los.iter().copied().fold(f64::NAN, f64::max));
     // Settling: the tick after the last one at or above the threshold.
     let last_above = los.iter().rposition(|l| *l >= 1.0).expect("the slew starts far off");
@@ -58,4 +59,17 @@ fn streamed_figures_equal_those_of_the_kept_ticks() {
     solve.sort_by(f64::total_cmp);
     let p50 = nearest_rank(&solve, 0.5);
     assert!((s.mpc.solve_us.p50 - p50).abs() <= 2e-3 * p50 + 1e-3, "{} vs {p50}", s.mpc.solve_us.p50);
+}
+
+#[test]
+fn a_percentile_never_exceeds_the_exact_maximum() {
+    // paper-demo's first 120 s: the 3-significant-figure bucket of the
+    // settled p99 has its top edge above the largest error (0.57344″ against
+    // 0.57329″ before the clamp).
+    let mut scn = load_scenario(&Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/paper-demo.toml")).unwrap();
+    scn.clock.duration_s = 120.0;
+    let o = execute(&scn, &Transport::Inproc, Mode::Lockstep).unwrap();
+    let p = &o.summary.pointing;
+    assert_eq!(p.settled_ticks, 60);
+    assert!(p.p95_los_arcsec <= p.p99_los_arcsec && p.p99_los_arcsec <= p.max_los_arcsec, "{p:?}");
 }

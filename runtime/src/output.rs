@@ -51,18 +51,30 @@ pub enum OutputError {
 pub struct CsvStream {
     path: PathBuf,
     tmp: PathBuf,
-    writer: csv::Writer<std::io::BufWriter<fs::File>>,
+    writer: Option<csv::Writer<std::io::BufWriter<fs::File>>>,
+}
+
+/// A stream dropped without [`CsvStream::finish`] (the run never started:
+/// a refusal, a node that did not come up) removes its temporary file.
+impl Drop for CsvStream {
+    fn drop(&mut self) {
+        if self.writer.take().is_some() {
+            let _ = fs::remove_file(&self.tmp);
+        }
+    }
 }
 
 impl CsvStream {
     /// Append one row (the header comes from the row type's fields).
     pub fn row<T: Serialize>(&mut self, row: &T) -> Result<(), OutputError> {
-        self.writer.serialize(row).map_err(|source| OutputError::Csv { path: self.path.clone(), source })
+        let w = self.writer.as_mut().expect("a stream is open until finish() consumes it");
+        w.serialize(row).map_err(|source| OutputError::Csv { path: self.path.clone(), source })
     }
 
     /// Flush, sync and rename into place; returns the final path.
-    pub fn finish(self) -> Result<PathBuf, OutputError> {
-        let Self { path, tmp, writer } = self;
+    pub fn finish(mut self) -> Result<PathBuf, OutputError> {
+        let writer = self.writer.take().expect("a stream is open until finish() consumes it");
+        let (path, tmp) = (self.path.clone(), self.tmp.clone());
         let err = |source| OutputError::Write { path: path.clone(), source };
         let buffered = writer.into_inner().map_err(|e| err(e.into_error()))?;
         let file = buffered.into_inner().map_err(|e| err(e.into_error()))?;
@@ -115,7 +127,7 @@ impl OutputDir {
         let path = self.path(name);
         let tmp = self.path(&format!(".{name}.tmp"));
         let file = fs::File::create(&tmp).map_err(|source| OutputError::Write { path: path.clone(), source })?;
-        Ok(CsvStream { path, tmp, writer: csv::Writer::from_writer(std::io::BufWriter::new(file)) })
+        Ok(CsvStream { path, tmp, writer: Some(csv::Writer::from_writer(std::io::BufWriter::new(file))) })
     }
 
     /// Write rows as CSV with a header taken from the row type's fields.

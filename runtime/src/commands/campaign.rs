@@ -299,7 +299,12 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
             results.len(),
             indices.len()
         );
-        return Err(CommandError::Run(RunError::Interrupted { tick: 0 }));
+        return Err(CommandError::Interrupted(format!(
+            "{} of {} trials finished and are written in {}",
+            results.len(),
+            indices.len(),
+            root.display()
+        )));
     }
     Ok(summary.failed == 0)
 }

@@ -35,10 +35,9 @@ pub struct DisturbancesRequest {
 pub fn run(r: &DisturbancesRequest) -> Result<(), CommandError> {
     r.options.validate()?;
     let out = OutputDir::create(&r.out)?;
-    let interrupted = || CommandError::Run(crate::scheduler::RunError::Interrupted { tick: 0 });
     let Some((result, stopped)) = run_campaign_until(&r.options, true, r.stop.as_deref())? else {
-        eprintln!("disturbances interrupted before any trial finished: nothing written");
-        return Err(interrupted());
+        eprintln!("disturbances stopped before any trial finished: nothing written");
+        return Err(CommandError::Interrupted("no disturbance trial had finished; nothing written".into()));
     };
     let written = write_outputs(&result, &out)?;
     let s = &result.summary;
@@ -56,7 +55,12 @@ pub fn run(r: &DisturbancesRequest) -> Result<(), CommandError> {
             result.trials.len(),
             r.options.trials
         );
-        return Err(interrupted());
+        return Err(CommandError::Interrupted(format!(
+            "{} of {} disturbance trials finished and are written in {}",
+            result.trials.len(),
+            r.options.trials,
+            r.out.display()
+        )));
     }
     Ok(())
 }

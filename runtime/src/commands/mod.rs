@@ -40,6 +40,10 @@ pub enum CommandError {
     /// A replay could not run.
     #[error(transparent)]
     Replay(#[from] crate::record::ReplayError),
+    /// SIGINT or SIGTERM stopped a command that is not a single run (a
+    /// campaign, the disturbance spectrum): what it had finished is written.
+    #[error("interrupted by SIGINT/SIGTERM: {0}")]
+    Interrupted(String),
 }
 
 /// Exit code: success.
@@ -73,6 +77,7 @@ impl CommandError {
             CommandError::Replay(crate::record::ReplayError::Run(e)) | CommandError::Run(e) => run_exit_code(e),
             CommandError::Output(_) | CommandError::Sweep(_) => EXIT_FAILURE,
             CommandError::Campaign(e) => e.exit_code(),
+            CommandError::Interrupted(_) => EXIT_SIGINT,
         }
     }
 }

@@ -289,10 +289,17 @@ fn print_summary(s: &RunSummary) {
         _ => format!("{:.4}″ (after {} s)", s.rms_los_settled_arcsec, p.settled_after_s),
     };
     println!("  RMS LOS error             {:.4}″ (whole run)   {settled}", s.rms_los_arcsec);
-    println!(
-        "  settled LOS error         p95 {:.4}″  p99 {:.4}″  max {:.4}″  ({} ticks; whole-run max {:.4}″)",
-        p.p95_los_arcsec, p.p99_los_arcsec, p.max_los_arcsec, p.settled_ticks, p.max_los_whole_arcsec
-    );
+    if p.settled_ticks > 0 {
+        println!(
+            "  settled LOS error         p95 {:.4}″  p99 {:.4}″  max {:.4}″  ({} ticks; whole-run max {:.4}″)",
+            p.p95_los_arcsec, p.p99_los_arcsec, p.max_los_arcsec, p.settled_ticks, p.max_los_whole_arcsec
+        );
+    } else {
+        println!(
+            "  LOS error, whole run      max {:.4}″ (no settled window: see [report] settled_after_s)",
+            p.max_los_whole_arcsec
+        );
+    }
     match p.settling_time_s {
         Some(t) => {
             println!("  settling time             {t:.1} s (LOS below {}″ from then to the end)", p.settle_threshold_arcsec)
@@ -301,7 +308,9 @@ fn print_summary(s: &RunSummary) {
     }
     println!("  RMS LOS error, every step {:.4}″ (between ticks included)", s.rms_los_substep_arcsec);
     println!("  RMS 3-axis attitude error {:.4}″", s.rms_attitude_3axis_arcsec);
-    println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
+    if p.settled_ticks > 0 {
+        println!("  LOS knowledge (settled)   {:.4}″ RMS", s.estimator.rms_los_knowledge_settled_arcsec);
+    }
     println!("  max |torque command|      {:.3e} N·m   {} ticks at the actuator limit", s.max_abs_torque_nm, p.saturated_ticks);
     let m = &s.mpc;
     if s.external.iter().any(|r| r == "controller") {
@@ -477,6 +486,7 @@ fn los_plot(los: &LosTrace, o: &RunOutcome, out: &OutputDir) -> Result<PathBuf, 
 pub fn run(r: &RunRequest) -> Result<(), CommandError> {
     let scn = load_scenario_with(&r.scenario, &r.overrides)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
+    check_mode(&scn, r.mode)?;
     let mut files = RunFiles::create(out, r.record.as_deref(), &scn, r.transport.name(), r.mode)?;
     let (o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;
     let written = files.finish(&o)?;

@@ -159,6 +159,7 @@ pub fn run_campaign_until(
         solar: envelope(&trials, |t| &t.spectra.solar),
     };
     let finished = CampaignOptions { trials: trials.len() as u64, ..opts.clone() };
-    let summary = Summary::from_results(&finished, &trials, &envelopes);
+    let mut summary = Summary::from_results(&finished, &trials, &envelopes);
+    (summary.trials_requested, summary.interrupted) = (opts.trials, interrupted);
     Ok(Some((CampaignResult { trials, envelopes, summary }, interrupted)))
 }

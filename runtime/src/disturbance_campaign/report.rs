@@ -15,8 +15,14 @@ use std::path::PathBuf;
 /// The summary written to summary.json.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
-    /// Number of trials.
+    /// Number of trials combined.
     pub trials: u64,
+    /// Trials asked for (`--trials`); more than `trials` when interrupted.
+    pub trials_requested: u64,
+    /// Whether SIGINT/SIGTERM stopped the campaign: then `trials` are the
+    /// ones that had finished — scattered indices, not trials 0..n, so
+    /// `--trials n` does not reproduce this result.
+    pub interrupted: bool,
     /// Campaign seed.
     pub seed: u64,
     /// Orbital periods per trial.
@@ -105,6 +111,8 @@ impl Summary {
         let (f_peak, a_peak) = (total.frequency_hz, total.asd_study_unm_per_rthz);
         Self {
             trials: opts.trials,
+            trials_requested: opts.trials,
+            interrupted: false,
             seed: opts.seed,
             periods: opts.periods,
             asd_units: ASD_UNITS.to_string(),
@@ -138,7 +146,14 @@ impl Summary {
         let _ = writeln!(
             w,
             "disturbance spectrum: {} trials, seed {}, {} orbital periods each, sampled at {} Hz",
-            self.trials, self.seed, self.periods, self.sample_rate_hz
+            if self.interrupted {
+                format!("{} of {} (interrupted)", self.trials, self.trials_requested)
+            } else {
+                self.trials.to_string()
+            },
+            self.seed,
+            self.periods,
+            self.sample_rate_hz
         );
         let _ = writeln!(w, "  ASD units                {}", self.asd_units);
         let _ = writeln!(

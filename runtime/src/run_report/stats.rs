@@ -261,12 +261,14 @@ impl RunStats {
         m
     }
 
-    /// The q-quantile of the settled window's LOS error, arcsec (NaN when empty).
+    /// The q-quantile of the settled window's LOS error, arcsec (NaN when
+    /// empty): the histogram's bucket (3 significant figures), never above
+    /// the window's exact maximum (a bucket's top edge can be).
     pub fn los_settled_quantile_arcsec(&self, q: f64) -> f64 {
         if self.los_settled_uas.is_empty() {
             f64::NAN
         } else {
-            self.los_settled_uas.value_at_quantile(q) as f64 * 1e-6
+            (self.los_settled_uas.value_at_quantile(q) as f64 / 1e6).min(self.settled.max_los_rad / ARCSEC_RAD)
         }
     }
 

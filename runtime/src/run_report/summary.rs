@@ -108,7 +108,8 @@ pub struct RunSummary {
     pub controller: String,
     /// RMS line-of-sight error, whole run, arcsec.
     pub rms_los_arcsec: f64,
-    /// RMS line-of-sight error after `[report] settled_after_s` (default 60 s), arcsec.
+    /// RMS line-of-sight error after `[report] settled_after_s` (default 60 s),
+    /// arcsec; null when no tick is that late.
     pub rms_los_settled_arcsec: f64,
     /// RMS line-of-sight error over every internal plant step (motion
     /// between ticks included), whole run, arcsec.
@@ -240,7 +241,7 @@ impl RunSummary {
             ticks: stats.ticks,
             controller: controller.to_string(),
             rms_los_arcsec: arcsec(stats.whole.los_rad.value_or(0.0)),
-            rms_los_settled_arcsec: arcsec(stats.settled.los_rad.value_or(0.0)),
+            rms_los_settled_arcsec: arcsec(stats.settled.los_rad.value_or(f64::NAN)),
             rms_los_substep_arcsec: arcsec(stats.rms_los_substep_rad()),
             rms_attitude_3axis_arcsec: arcsec(stats.whole.attitude_3axis_rad.value_or(0.0)),
             max_abs_torque_nm: stats.max_abs_torque_nm,
@@ -276,7 +277,7 @@ impl RunSummary {
             estimator: EstimatorSummary {
                 nees_mean: stats.nees.value(),
                 nees_attitude_mean: stats.nees_attitude.value(),
-                rms_los_knowledge_settled_arcsec: arcsec(stats.settled.los_knowledge_rad.value_or(0.0)),
+                rms_los_knowledge_settled_arcsec: arcsec(stats.settled.los_knowledge_rad.value_or(f64::NAN)),
                 rejected: Rejected { telescope: c.telescope_rejected, star_tracker: c.star_tracker_rejected },
                 gate_recovered: Rejected { telescope: c.telescope_recovered, star_tracker: c.star_tracker_recovered },
                 telescope_outliers_injected: c.telescope_outliers,

@@ -174,7 +174,7 @@ impl PointingTrace {
     pub fn plot(&self, title: &str, out: &OutputDir) -> Result<PathBuf, OutputError> {
         let title = match self.stride {
             1 => title.to_string(),
-            n => format!("{title} (every {n}th tick)"),
+            n => format!("{title} (one tick in {n} shown)"),
         };
         ScatterChart {
             title,

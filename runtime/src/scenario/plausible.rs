@@ -43,6 +43,16 @@ pub fn inapplicable(scn: &Scenario, resolved: &toml::Table) -> Vec<Warning> {
 /// Every unlikely value of `scn`.
 pub fn warnings(scn: &Scenario) -> Vec<Warning> {
     let mut out = Vec::new();
+    if scn.report.settled_after_s >= scn.clock.duration_s {
+        warn(
+            &mut out,
+            "report.settled_after_s",
+            format!(
+                "= {} s is not before the end of the run (clock.duration_s = {} s): the settled figures will be empty (null)",
+                scn.report.settled_after_s, scn.clock.duration_s
+            ),
+        );
+    }
     if let TelescopeNoise::Budget { aperture_mm, .. } = scn.telescope.noise {
         if aperture_mm < 5.0 {
             warn(

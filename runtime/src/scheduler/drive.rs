@@ -114,11 +114,13 @@ pub struct DriveOptions<'a> {
 const MAX_PENDING_TICKS: usize = 4096;
 
 /// Finished ticks not yet handed on: in paced mode a tick whose command
-/// missed its deadline waits here until that command arrives late (its
-/// arrival is then stamped on it) or can no longer arrive — commands come
-/// in tick order, so an answer to a later tick settles every earlier one.
-/// In lockstep nothing ever waits. Memory is bounded by the window, not by
-/// the run's length.
+/// missed its deadline waits here, with every tick behind it, until that
+/// command arrives late (its arrival is then stamped on it) or a later
+/// tick's command arrives on time — commands come in tick order, so that
+/// settles every earlier tick. In lockstep nothing ever waits. At most
+/// [`MAX_PENDING_TICKS`] are held (the run fails after `[timing]
+/// max_consecutive_misses` misses in a row long before): memory is bounded
+/// by the window, not by the run's length.
 struct Pending<'a> {
     ticks: std::collections::VecDeque<TickRecord>,
     emitted: u64,

@@ -5,6 +5,7 @@ mod digest;
 mod latency;
 mod metrics;
 mod resolved;
+mod span_trace;
 mod stats;
 mod summary;
 mod trajectory;

@@ -1,6 +1,7 @@
 //! trajectory.csv (one row per tick) and pointing.svg.
 
 use super::metrics::TickMetrics;
+use super::span_trace::{keep_first, keep_largest_y, SpanTrace};
 use crate::output::{CsvStream, OutputDir, OutputError};
 use crate::plot::ScatterChart;
 use crate::scheduler::TickRecord;
@@ -125,54 +126,37 @@ impl TrajectoryRow {
 pub const MAX_POINTING_POINTS: usize = 20_000;
 
 /// The (yaw, pitch) line-of-sight points of pointing.svg, kept as the run
-/// streams: every tick until [`MAX_POINTING_POINTS`], then every second
-/// kept point is dropped and the stride doubles, so memory stays bounded
+/// streams: every tick until [`MAX_POINTING_POINTS`], then every 2^k-th
+/// tick ([`SpanTrace`] keeping each span's first), so memory stays bounded
 /// and the points stay evenly spaced in time.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PointingTrace {
-    points: Vec<(f64, f64)>,
-    stride: u64,
-    seen: u64,
-}
+#[derive(Debug, Clone)]
+pub struct PointingTrace(SpanTrace);
 
 impl Default for PointingTrace {
     fn default() -> Self {
-        Self { points: Vec::new(), stride: 1, seen: 0 }
+        Self(SpanTrace::new(MAX_POINTING_POINTS, keep_first))
     }
 }
 
 impl PointingTrace {
     /// Offer the next tick's (yaw, pitch), arcsec.
     pub fn push(&mut self, yaw_arcsec: f64, pitch_arcsec: f64) {
-        if self.seen % self.stride == 0 {
-            if self.points.len() == MAX_POINTING_POINTS {
-                let mut i = 0;
-                self.points.retain(|_| {
-                    i += 1;
-                    i % 2 == 1
-                });
-                self.stride *= 2;
-            }
-            if self.seen % self.stride == 0 {
-                self.points.push((yaw_arcsec, pitch_arcsec));
-            }
-        }
-        self.seen += 1;
+        self.0.push((yaw_arcsec, pitch_arcsec));
     }
 
     /// The kept points.
     pub fn points(&self) -> &[(f64, f64)] {
-        &self.points
+        self.0.points()
     }
 
     /// Every how many ticks a point is kept.
     pub fn stride(&self) -> u64 {
-        self.stride
+        self.0.span()
     }
 
     /// pointing.svg: yaw/pitch LOS error with a 1″ circle (like the study's figure).
     pub fn plot(&self, title: &str, out: &OutputDir) -> Result<PathBuf, OutputError> {
-        let title = match self.stride {
+        let title = match self.stride() {
             1 => title.to_string(),
             n => format!("{title} (one tick in {n} shown)"),
         };
@@ -180,7 +164,7 @@ impl PointingTrace {
             title,
             x_label: "yaw LOS error [arcsec]".into(),
             y_label: "pitch LOS error [arcsec]".into(),
-            points: self.points.clone(),
+            points: self.points().to_vec(),
             circle_radius: 1.0,
             circle_label: "1″".into(),
         }
@@ -192,52 +176,32 @@ impl PointingTrace {
 pub const MAX_LOS_POINTS: usize = 4_000;
 
 /// The (t, LOS error) points of los.svg, kept as the run streams: each
-/// point is the largest error over its span of ticks, spans doubling when
-/// the points would exceed [`MAX_LOS_POINTS`] — peaks survive thinning.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LosTrace {
-    points: Vec<(f64, f64)>,
-    span: u64,
-    in_span: u64,
-}
+/// point is the largest error over its span of ticks ([`SpanTrace`]),
+/// spans doubling when the points would exceed [`MAX_LOS_POINTS`] — peaks
+/// survive thinning.
+#[derive(Debug, Clone)]
+pub struct LosTrace(SpanTrace);
 
 impl Default for LosTrace {
     fn default() -> Self {
-        Self { points: Vec::new(), span: 1, in_span: 0 }
+        Self(SpanTrace::new(MAX_LOS_POINTS, keep_largest_y))
     }
 }
 
 impl LosTrace {
     /// Offer the next tick's (t [s], LOS error [arcsec]).
     pub fn push(&mut self, t_s: f64, los_arcsec: f64) {
-        if self.in_span > 0 {
-            let last = self.points.last_mut().expect("a span in progress has a point");
-            // f64::max keeps a NaN out unless both are NaN.
-            last.1 = last.1.max(los_arcsec);
-            self.in_span += 1;
-        } else {
-            if self.points.len() == MAX_LOS_POINTS {
-                // Every point is complete: merge neighbours (the earlier
-                // instant, the larger error) and double the span.
-                self.points = self.points.chunks(2).map(|c| (c[0].0, c.iter().map(|p| p.1).fold(f64::NAN, f64::max))).collect();
-                self.span *= 2;
-            }
-            self.points.push((t_s, los_arcsec));
-            self.in_span = 1;
-        }
-        if self.in_span >= self.span {
-            self.in_span = 0;
-        }
+        self.0.push((t_s, los_arcsec));
     }
 
     /// The kept points.
     pub fn points(&self) -> &[(f64, f64)] {
-        &self.points
+        self.0.points()
     }
 
     /// Ticks per point.
     pub fn span(&self) -> u64 {
-        self.span
+        self.0.span()
     }
 }
 

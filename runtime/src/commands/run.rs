@@ -198,17 +198,9 @@ pub fn execute_direct_partial(
     Ok((o, outcome.failure))
 }
 
-/// The paced deadline budget of `mode`, ns (0 in lockstep).
-fn budget_ns(scn: &Scenario, mode: Mode) -> u64 {
-    match mode {
-        Mode::Lockstep => 0,
-        Mode::Paced { speedup } => (scn.clock.period_s / speedup * scn.timing.deadline_fraction * 1e9) as u64,
-    }
-}
-
 /// Empty running statistics for a run of `scn` in `mode`.
 fn new_stats(scn: &Scenario, mode: Mode, measured_from_s: f64) -> RunStats {
-    let latency = Latency::new(budget_ns(scn, mode), matches!(mode, Mode::Paced { .. }));
+    let latency = Latency::new(mode.deadline_budget_ns(scn), matches!(mode, Mode::Paced { .. }));
     RunStats::new(scn, measured_from_s, latency)
 }
 

@@ -25,11 +25,6 @@ impl Default for ReportConfig {
 }
 
 impl ReportConfig {
-    /// Whether every value is the default (then it is not written back).
-    pub fn is_default(&self) -> bool {
-        *self == Self::default()
-    }
-
     /// Reject negative, non-finite or absurd values (keys relative to `[report]`).
     pub fn validate(&self) -> Result<(), ConfigError> {
         in_range("settled_after_s", self.settled_after_s, 0.0, 1e9)?;

@@ -24,6 +24,22 @@ pub enum Mode {
     },
 }
 
+impl Mode {
+    /// Wall-clock length of a tick, ns (0 in lockstep: no pace).
+    pub fn wall_period_ns(&self, scn: &Scenario) -> u64 {
+        match *self {
+            Mode::Lockstep => 0,
+            Mode::Paced { speedup } => (scn.clock.period_s / speedup * 1e9) as u64,
+        }
+    }
+
+    /// The command's deadline after its tick's release, ns (0 in lockstep):
+    /// `[timing] deadline_fraction` of the wall-clock period.
+    pub fn deadline_budget_ns(&self, scn: &Scenario) -> u64 {
+        (self.wall_period_ns(scn) as f64 * scn.timing.deadline_fraction) as u64
+    }
+}
+
 /// Wall-clock facts of one tick (never part of a digest).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct TickTiming {
@@ -242,11 +258,7 @@ fn drive_ticks(
     pending: &mut Pending<'_>,
 ) -> Result<(), RunError> {
     let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
-    let period_wall_ns = match mode {
-        Mode::Lockstep => 0,
-        Mode::Paced { speedup } => (scn.clock.period_s / speedup * 1e9) as u64,
-    };
-    let budget_ns = (period_wall_ns as f64 * scn.timing.deadline_fraction) as u64;
+    let (period_wall_ns, budget_ns) = (mode.wall_period_ns(scn), mode.deadline_budget_ns(scn));
     let t0 = monotonic_ns().saturating_add(period_wall_ns.saturating_mul(2));
     let delay_steps = scn.timing.delay_steps(&scn.clock);
     let mut held = Vector3::zeros();

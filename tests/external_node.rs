@@ -52,6 +52,27 @@ fn external_run(scn: &std::path::Path, out: &std::path::Path, roles: &[&str]) ->
     (summary(out), pids)
 }
 
+/// The digest of `scn` run with the scheduler's own node processes (outputs in `dir`/own).
+fn own_digest(scn: &std::path::Path, dir: &std::path::Path) -> serde_json::Value {
+    let out = dir.join("own");
+    let o = Command::new(FINEPOINT).args(["run", scn.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    summary(&out)["digest"].clone()
+}
+
+/// A long run (10⁵ ticks) in `dir` whose controller is a `finepoint node`
+/// started here, once the scheduler says it connected: the run, the node,
+/// the output directory.
+fn connected_external_controller(dir: &std::path::Path) -> (Run, Child, std::path::PathBuf) {
+    let scn = scenario(dir, 100_000.0);
+    let out = dir.join("out");
+    let mut run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--out", out.to_str().unwrap()]);
+    let env = run.environment("controller");
+    let node = start_node("controller", env_value(&env, "FINEPOINT_PREFIX"), &scn);
+    run.wait_line(|l| l.starts_with("external controller: connected"));
+    (run, node, out)
+}
+
 #[test]
 fn an_external_controller_closes_the_same_loop_bit_for_bit() {
     let dir = tempfile::tempdir().unwrap();
@@ -64,11 +85,7 @@ fn an_external_controller_closes_the_same_loop_bit_for_bit() {
         assert_eq!(ext["latency"][h]["count"].as_u64(), Some(40), "latency histogram {h}: {}", ext["latency"]);
     }
     // The same scenario with the scheduler's own children.
-    let out = dir.path().join("own");
-    let o = Command::new(FINEPOINT).args(["run", scn.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let own = summary(&out);
-    assert_eq!(ext["digest"], own["digest"], "an external controller must change nothing but the process");
+    assert_eq!(ext["digest"], own_digest(&scn, dir.path()), "an external controller must change nothing but the process");
 }
 
 #[test]
@@ -80,10 +97,7 @@ fn external_estimator_and_controller_together() {
     assert_eq!(ext["processes"]["controller"].as_u64(), Some(pids[1] as u64));
     assert_eq!(ext["external"], serde_json::json!(["estimator", "controller"]));
     assert_eq!(ext["latency"]["estimator_compute"]["count"].as_u64(), Some(20));
-    let out = dir.path().join("own");
-    let o = Command::new(FINEPOINT).args(["run", scn.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
-    assert!(o.status.success());
-    assert_eq!(ext["digest"], summary(&out)["digest"]);
+    assert_eq!(ext["digest"], own_digest(&scn, dir.path()));
 }
 
 #[test]
@@ -109,12 +123,7 @@ fn no_external_node_fails_after_the_timeout_naming_it() {
 #[test]
 fn a_killed_external_controller_fails_the_run_naming_it() {
     let dir = tempfile::tempdir().unwrap();
-    let scn = scenario(dir.path(), 100_000.0);
-    let out = dir.path().join("out");
-    let mut run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--out", out.to_str().unwrap()]);
-    let env = run.environment("controller");
-    let mut node = start_node("controller", env_value(&env, "FINEPOINT_PREFIX"), &scn);
-    run.wait_line(|l| l.starts_with("external controller: connected"));
+    let (run, mut node, out) = connected_external_controller(dir.path());
     std::thread::sleep(Duration::from_millis(500));
     node.kill().unwrap(); // SIGKILL: no goodbye
     node.wait().unwrap();
@@ -131,12 +140,7 @@ fn a_killed_external_controller_fails_the_run_naming_it() {
 #[test]
 fn a_stopped_external_controller_is_named_as_silent() {
     let dir = tempfile::tempdir().unwrap();
-    let scn = scenario(dir.path(), 100_000.0);
-    let out = dir.path().join("out");
-    let mut run = Run::start(&["run", scn.to_str().unwrap(), "--external", "controller", "--out", out.to_str().unwrap()]);
-    let env = run.environment("controller");
-    let mut node = start_node("controller", env_value(&env, "FINEPOINT_PREFIX"), &scn);
-    run.wait_line(|l| l.starts_with("external controller: connected"));
+    let (run, mut node, _) = connected_external_controller(dir.path());
     std::thread::sleep(Duration::from_millis(300));
     // SAFETY: kill only sends a signal to the node we started.
     unsafe { libc::kill(node.id() as i32, libc::SIGSTOP) }; // alive, but says nothing

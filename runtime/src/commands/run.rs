@@ -91,9 +91,14 @@ pub fn execute_with(
     mode: Mode,
     on_tick: TickSink<'_>,
 ) -> Result<RunOutcome, CommandError> {
-    match execute_partial(scn, transport, mode, None, 0.0, on_tick)? {
-        (o, None) => Ok(o),
-        (_, Some(e)) => Err(e.into()),
+    completed(execute_partial(scn, transport, mode, None, 0.0, on_tick)?)
+}
+
+/// The outcome of a run that completed; a failure part-way is the error.
+fn completed((o, failure): (RunOutcome, Option<RunError>)) -> Result<RunOutcome, CommandError> {
+    match failure {
+        None => Ok(o),
+        Some(e) => Err(e.into()),
     }
 }
 
@@ -144,10 +149,7 @@ pub fn execute_partial(
         on_tick(r, &m)
     };
     let (outcome, processes) = match transport {
-        Transport::Inproc => {
-            let pid = std::process::id();
-            (run_inproc(scn, mode, stop, &mut feed)?, Processes { scheduler: pid, estimator: pid, controller: pid })
-        }
+        Transport::Inproc => (run_inproc(scn, mode, stop, &mut feed)?, Processes::this_process()),
         Transport::Ipc(opts) => {
             let (r, p) = run_ipc(scn, mode, opts, &mut feed)?;
             (r, Processes { scheduler: p.scheduler, estimator: p.estimator, controller: p.controller })
@@ -171,10 +173,7 @@ pub fn execute_partial(
 /// directly on the scheduler's thread ([`crate::campaign::run_direct`]): the
 /// same node code and digest, no thread hand-offs. Campaigns use it.
 pub fn execute_direct(scn: &Scenario) -> Result<RunOutcome, CommandError> {
-    match execute_direct_partial(scn, None, 0.0, &mut |_, _| Ok(()))? {
-        (o, None) => Ok(o),
-        (_, Some(e)) => Err(e.into()),
-    }
+    completed(execute_direct_partial(scn, None, 0.0, &mut |_, _| Ok(()))?)
 }
 
 /// As [`execute_partial`] (lockstep) with the nodes called directly
@@ -191,10 +190,8 @@ pub fn execute_direct_partial(
         let m = stats.push(r);
         on_tick(r, &m)
     })?;
-    let pid = std::process::id();
-    let processes = Processes { scheduler: pid, estimator: pid, controller: pid };
     let placement = "direct calls on the scheduler's thread".to_string();
-    let o = summarise_run(scn, "direct", placement, Mode::Lockstep, stats, processes, outcome.failure.as_ref())?;
+    let o = summarise_run(scn, "direct", placement, Mode::Lockstep, stats, Processes::this_process(), outcome.failure.as_ref())?;
     Ok((o, outcome.failure))
 }
 

@@ -224,6 +224,14 @@ pub struct Processes {
     pub controller: u32,
 }
 
+impl Processes {
+    /// Every node in this process (threads or direct calls).
+    pub fn this_process() -> Self {
+        let pid = std::process::id();
+        Self { scheduler: pid, estimator: pid, controller: pid }
+    }
+}
+
 impl RunSummary {
     /// Summarise a run from its running statistics.
     pub fn new(scenario: &str, seed: u64, transport: &str, controller: &str, stats: &RunStats) -> Self {

@@ -138,7 +138,6 @@ fn run_trial(
         Err(e) => return failed(rec, format!("run failed: {e}")),
         Ok(r) => r,
     };
-    let interrupted = matches!(failure, Some(RunError::Interrupted { .. }));
     let mut written = vec![];
     if let Some(f) = files {
         match f.finish(&o) {
@@ -147,9 +146,9 @@ fn run_trial(
         }
     }
     if let Some(e) = failure {
-        let mut t = failed(rec, format!("run failed: {e}"));
-        (t.written, t.interrupted, t.ticks) = (written, interrupted, o.stats.ticks);
-        return t;
+        let interrupted = matches!(e, RunError::Interrupted { .. });
+        rec.reason = Some(format!("run failed: {e}"));
+        return TrialRun { rec, ticks: o.stats.ticks, written, interrupted };
     }
     let m = TrialMetrics::from_stats(&o.stats);
     rec.reason = m.failure(scn.telescope.fov_half_angle_deg);

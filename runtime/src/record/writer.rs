@@ -15,6 +15,19 @@ pub struct LogWriter {
     partial: PathBuf,
     path: PathBuf,
     records: u64,
+    finished: bool,
+}
+
+/// A log dropped before [`LogWriter::finish`] with no record written (the
+/// run was refused or its nodes never came up) removes its `.partial`:
+/// there is no prefix to keep. One with records keeps it (and a crash
+/// never runs this).
+impl Drop for LogWriter {
+    fn drop(&mut self) {
+        if !self.finished && self.records == 0 {
+            let _ = std::fs::remove_file(&self.partial);
+        }
+    }
 }
 
 impl LogWriter {
@@ -30,7 +43,7 @@ impl LogWriter {
         out.write_all(&(json.len() as u32).to_le_bytes())?;
         out.write_all(&json)?;
         out.write_all(&crc32fast::hash(&json).to_le_bytes())?;
-        Ok(Self { out, partial, path: path.to_path_buf(), records: 0 })
+        Ok(Self { out, partial, path: path.to_path_buf(), records: 0, finished: false })
     }
 
     fn record(&mut self, channel: Channel, tick: u64, payload: &[u8]) -> std::io::Result<()> {
@@ -73,6 +86,7 @@ impl LogWriter {
         self.out.flush()?;
         self.out.get_ref().sync_all()?;
         std::fs::rename(&self.partial, &self.path)?;
+        self.finished = true;
         Ok(self.path.clone())
     }
 }

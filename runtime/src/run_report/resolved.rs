@@ -7,13 +7,8 @@ use crate::scenario::Scenario;
 use finepoint_controller::ControllerKind;
 use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::validate::ConfigError;
-use finepoint_sensors::gyro::GyroPreset;
+use finepoint_sensors::gyro::{GyroPreset, DEG_PER_H_TO_RAD_PER_S, DEG_PER_RTHR_TO_RAD_PER_RTS};
 use finepoint_sensors::telescope::{Telescope, TelescopeNoise};
-
-/// rad/√s per °/√h.
-const RAD_PER_RTS_PER_DEG_PER_RTHR: f64 = std::f64::consts::PI / 180.0 / 60.0;
-/// rad/s per °/h.
-const RAD_PER_S_PER_DEG_PER_H: f64 = std::f64::consts::PI / 180.0 / 3600.0;
 
 /// The sensors of `scn` as the plant builds them.
 pub fn sensors_summary(scn: &Scenario) -> Result<SensorsSummary, ConfigError> {
@@ -24,7 +19,7 @@ pub fn sensors_summary(scn: &Scenario) -> Result<SensorsSummary, ConfigError> {
         TelescopeNoise::Budget { aperture_mm, mag_v } => ("budget", Some(aperture_mm), Some(mag_v), Some(rate_hz)),
     };
     let g = &scn.gyro;
-    let bias = g.initial_bias_rad_s() / RAD_PER_S_PER_DEG_PER_H;
+    let bias = g.initial_bias_rad_s() / DEG_PER_H_TO_RAD_PER_S;
     Ok(SensorsSummary {
         telescope: TelescopeSummary {
             sigma_per_axis_arcsec: telescope.sigma_rad() / ARCSEC_RAD,
@@ -40,7 +35,7 @@ pub fn sensors_summary(scn: &Scenario) -> Result<SensorsSummary, ConfigError> {
                 GyroPreset::Mems => "mems",
             }
             .to_string(),
-            arw_deg_per_rthr: g.sigma_v_rad_per_rts() / RAD_PER_RTS_PER_DEG_PER_RTHR,
+            arw_deg_per_rthr: g.sigma_v_rad_per_rts() / DEG_PER_RTHR_TO_RAD_PER_RTS,
             rrw_rad_per_s1p5: g.sigma_u_rad_per_s1p5(),
             initial_bias_deg_per_h: [bias.x, bias.y, bias.z],
         },

@@ -175,9 +175,9 @@ fn fields_tile_every_message_without_padding() {
 fn type_names_are_the_ones_iceoryx2_registers() {
     // The `#[type_name]` strings the messages' ZeroCopySend derive declares,
     // as the record log and iceoryx2 see them, spelled out here independently.
-    assert_eq!(SensorSample::TYPE_NAME, "finepoint::SensorSample::v2");
+    assert_eq!(SensorSample::TYPE_NAME, "finepoint::SensorSample::v3");
     assert_eq!(Estimate::TYPE_NAME, "finepoint::Estimate::v2");
-    assert_eq!(Command::TYPE_NAME, "finepoint::Command::v2");
+    assert_eq!(Command::TYPE_NAME, "finepoint::Command::v3");
     assert_eq!(Hello::TYPE_NAME, "finepoint::Hello::v1");
     let src = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("components/msgs/src/lib.rs")).unwrap();
     for name in [SensorSample::TYPE_NAME, Estimate::TYPE_NAME, Command::TYPE_NAME] {
@@ -205,12 +205,14 @@ fn the_layout_hash_is_the_documented_fnv1a() {
         ("status", 44, 2, 1),
         ("fallback", 48, 2, 1),
         ("reserved", 52, 2, 1),
-        ("solve_ns", 56, 3, 1),
-        ("compute_ns", 64, 3, 1),
-        ("received_mono_ns", 72, 3, 1),
-        ("publish_mono_ns", 80, 3, 1),
+        ("wheel_torque_nm", 56, 4, 4),
+        ("dipole_b_am2", 88, 4, 3),
+        ("solve_ns", 112, 3, 1),
+        ("compute_ns", 120, 3, 1),
+        ("received_mono_ns", 128, 3, 1),
+        ("publish_mono_ns", 136, 3, 1),
     ];
-    assert_eq!(Command::LAYOUT_HASH, reference_hash("finepoint::Command::v2", 88, 8, &fields));
+    assert_eq!(Command::LAYOUT_HASH, reference_hash("finepoint::Command::v3", 144, 8, &fields));
     // FNV-1a of the empty input is the offset basis; of "a", the published value.
     assert_eq!(reference_hash("", 0, 0, &[]), layout_hash("", 0, 0, &[]));
     assert_eq!(

@@ -8,13 +8,13 @@
 
 #define FP_STOP_TICK UINT64_MAX
 #define FP_HELLO_MAGIC UINT64_C(0x314f4c4c45485046)
-#define FP_CONTRACT_VERSION 1u
+#define FP_CONTRACT_VERSION 2u
 #define FP_ROLE_ESTIMATOR 1u
 #define FP_ROLE_CONTROLLER 2u
 
-/* type_name "finepoint::SensorSample::v2": 160 bytes, alignment 8 */
-#define FP_SENSOR_SAMPLE_TYPE_NAME "finepoint::SensorSample::v2"
-#define FP_SENSOR_SAMPLE_LAYOUT_HASH UINT64_C(0x02521cbe97981073)
+/* type_name "finepoint::SensorSample::v3": 224 bytes, alignment 8 */
+#define FP_SENSOR_SAMPLE_TYPE_NAME "finepoint::SensorSample::v3"
+#define FP_SENSOR_SAMPLE_LAYOUT_HASH UINT64_C(0x7abbe46d415580a0)
 typedef struct fp_sensor_sample {
     uint64_t tick; /* -, control tick k; u64::MAX = stop */
     uint64_t t_ns; /* ns, simulation time t_k */
@@ -26,9 +26,13 @@ typedef struct fp_sensor_sample {
     double command_previous_b_nm[3]; /* N·m, command held over [t_k−2, t_k−1) */
     double command_current_b_nm[3]; /* N·m, command switched to in [t_k−1, t_k) */
     uint64_t command_switch_ns; /* ns, switch instant after t_k−1 */
+    double wheel_speed_rad_s[4]; /* rad/s, wheel tachometers, relative to the body (0 = no wheel) */
+    double magnetometer_b_t[3]; /* T, geomagnetic field, body frame */
+    uint32_t wheel_count; /* -, reaction wheels (0 = ideal torquer, 3 or 4) */
+    uint32_t magnetometer_valid; /* -, 1 = magnetometer sample */
     uint64_t publish_mono_ns; /* ns, timing: CLOCK_MONOTONIC at publish */
 } fp_sensor_sample;
-_Static_assert(sizeof(fp_sensor_sample) == 160, "fp_sensor_sample size");
+_Static_assert(sizeof(fp_sensor_sample) == 224, "fp_sensor_sample size");
 _Static_assert(_Alignof(fp_sensor_sample) == 8, "fp_sensor_sample alignment");
 _Static_assert(offsetof(fp_sensor_sample, tick) == 0, "fp_sensor_sample.tick");
 _Static_assert(offsetof(fp_sensor_sample, t_ns) == 8, "fp_sensor_sample.t_ns");
@@ -40,7 +44,11 @@ _Static_assert(offsetof(fp_sensor_sample, star_tracker_valid) == 92, "fp_sensor_
 _Static_assert(offsetof(fp_sensor_sample, command_previous_b_nm) == 96, "fp_sensor_sample.command_previous_b_nm");
 _Static_assert(offsetof(fp_sensor_sample, command_current_b_nm) == 120, "fp_sensor_sample.command_current_b_nm");
 _Static_assert(offsetof(fp_sensor_sample, command_switch_ns) == 144, "fp_sensor_sample.command_switch_ns");
-_Static_assert(offsetof(fp_sensor_sample, publish_mono_ns) == 152, "fp_sensor_sample.publish_mono_ns");
+_Static_assert(offsetof(fp_sensor_sample, wheel_speed_rad_s) == 152, "fp_sensor_sample.wheel_speed_rad_s");
+_Static_assert(offsetof(fp_sensor_sample, magnetometer_b_t) == 184, "fp_sensor_sample.magnetometer_b_t");
+_Static_assert(offsetof(fp_sensor_sample, wheel_count) == 208, "fp_sensor_sample.wheel_count");
+_Static_assert(offsetof(fp_sensor_sample, magnetometer_valid) == 212, "fp_sensor_sample.magnetometer_valid");
+_Static_assert(offsetof(fp_sensor_sample, publish_mono_ns) == 216, "fp_sensor_sample.publish_mono_ns");
 
 /* type_name "finepoint::Estimate::v2": 2000 bytes, alignment 8 */
 #define FP_ESTIMATE_TYPE_NAME "finepoint::Estimate::v2"
@@ -78,9 +86,9 @@ _Static_assert(offsetof(fp_estimate, compute_ns) == 1976, "fp_estimate.compute_n
 _Static_assert(offsetof(fp_estimate, received_mono_ns) == 1984, "fp_estimate.received_mono_ns");
 _Static_assert(offsetof(fp_estimate, publish_mono_ns) == 1992, "fp_estimate.publish_mono_ns");
 
-/* type_name "finepoint::Command::v2": 88 bytes, alignment 8 */
-#define FP_COMMAND_TYPE_NAME "finepoint::Command::v2"
-#define FP_COMMAND_LAYOUT_HASH UINT64_C(0xb240631260016a93)
+/* type_name "finepoint::Command::v3": 144 bytes, alignment 8 */
+#define FP_COMMAND_TYPE_NAME "finepoint::Command::v3"
+#define FP_COMMAND_LAYOUT_HASH UINT64_C(0x880014c41912cd9c)
 typedef struct fp_command {
     uint64_t tick; /* -, tick k of the Estimate answered; u64::MAX = stop */
     uint64_t t_ns; /* ns, simulation time t_k */
@@ -89,12 +97,14 @@ typedef struct fp_command {
     uint32_t status; /* -, finepoint_msgs::status code */
     uint32_t fallback; /* -, 1 = fallback law replaced a failed solve */
     uint32_t reserved; /* -, always 0 */
+    double wheel_torque_nm[4]; /* N·m, wheel motor torques (body feels −τ_j a_j) */
+    double dipole_b_am2[3]; /* A·m², magnetorquer dipole, body frame */
     uint64_t solve_ns; /* ns, timing: solve time */
     uint64_t compute_ns; /* ns, timing: controller compute time */
     uint64_t received_mono_ns; /* ns, timing: CLOCK_MONOTONIC when the input arrived */
     uint64_t publish_mono_ns; /* ns, timing: CLOCK_MONOTONIC at publish */
 } fp_command;
-_Static_assert(sizeof(fp_command) == 88, "fp_command size");
+_Static_assert(sizeof(fp_command) == 144, "fp_command size");
 _Static_assert(_Alignof(fp_command) == 8, "fp_command alignment");
 _Static_assert(offsetof(fp_command, tick) == 0, "fp_command.tick");
 _Static_assert(offsetof(fp_command, t_ns) == 8, "fp_command.t_ns");
@@ -103,17 +113,19 @@ _Static_assert(offsetof(fp_command, iterations) == 40, "fp_command.iterations");
 _Static_assert(offsetof(fp_command, status) == 44, "fp_command.status");
 _Static_assert(offsetof(fp_command, fallback) == 48, "fp_command.fallback");
 _Static_assert(offsetof(fp_command, reserved) == 52, "fp_command.reserved");
-_Static_assert(offsetof(fp_command, solve_ns) == 56, "fp_command.solve_ns");
-_Static_assert(offsetof(fp_command, compute_ns) == 64, "fp_command.compute_ns");
-_Static_assert(offsetof(fp_command, received_mono_ns) == 72, "fp_command.received_mono_ns");
-_Static_assert(offsetof(fp_command, publish_mono_ns) == 80, "fp_command.publish_mono_ns");
+_Static_assert(offsetof(fp_command, wheel_torque_nm) == 56, "fp_command.wheel_torque_nm");
+_Static_assert(offsetof(fp_command, dipole_b_am2) == 88, "fp_command.dipole_b_am2");
+_Static_assert(offsetof(fp_command, solve_ns) == 112, "fp_command.solve_ns");
+_Static_assert(offsetof(fp_command, compute_ns) == 120, "fp_command.compute_ns");
+_Static_assert(offsetof(fp_command, received_mono_ns) == 128, "fp_command.received_mono_ns");
+_Static_assert(offsetof(fp_command, publish_mono_ns) == 136, "fp_command.publish_mono_ns");
 
 /* type_name "finepoint::Hello::v1": 208 bytes, alignment 8 */
 #define FP_HELLO_TYPE_NAME "finepoint::Hello::v1"
 #define FP_HELLO_LAYOUT_HASH UINT64_C(0x5e8b1f0f4f88bdb4)
 typedef struct fp_hello {
     uint64_t magic; /* -, the bytes "FPHELLO1" as a little-endian u64 */
-    uint32_t contract_version; /* -, wire-contract version (1) */
+    uint32_t contract_version; /* -, wire-contract version (2) */
     uint32_t role; /* -, 1 = estimator, 2 = controller */
     uint32_t pid; /* -, the node's process id */
     uint32_t reserved; /* -, always 0 */

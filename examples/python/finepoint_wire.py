@@ -18,7 +18,7 @@ STOP_TICK = 2**64 - 1
 """`tick == u64::MAX` on a node's input: forward a stop message and exit."""
 
 HELLO_MAGIC = int.from_bytes(b"FPHELLO1", "little")
-CONTRACT_VERSION = 1
+CONTRACT_VERSION = 2
 ROLE_ESTIMATOR, ROLE_CONTROLLER = 1, 2
 TYPE_NAME_BYTES = 64
 SERVICE_ROOT = "finepoint/"
@@ -39,12 +39,16 @@ class SensorSample(ctypes.Structure):
         ("command_previous_b_nm", f64 * 3),
         ("command_current_b_nm", f64 * 3),
         ("command_switch_ns", u64),
+        ("wheel_speed_rad_s", f64 * 4),
+        ("magnetometer_b_t", f64 * 3),
+        ("wheel_count", u32),
+        ("magnetometer_valid", u32),
         ("publish_mono_ns", u64),
     ]
 
     @staticmethod
     def type_name():
-        return "finepoint::SensorSample::v2"
+        return "finepoint::SensorSample::v3"
 
 
 class Estimate(ctypes.Structure):
@@ -84,6 +88,8 @@ def command_fields(broken=""):
         ("status", u32),
         ("fallback", u32),
         ("reserved", u32),
+        ("wheel_torque_nm", f64 * 4),
+        ("dipole_b_am2", f64 * 3),
         ("solve_ns", u64),
         ("compute_ns", u64),
         ("received_mono_ns", u64),
@@ -101,7 +107,7 @@ class Command(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::Command::v2"
+        return "finepoint::Command::v3"
 
 
 class Hello(ctypes.Structure):

@@ -198,7 +198,7 @@ impl PlantSim {
             command_previous_b_nm: self.report.previous_b_nm.into(),
             command_current_b_nm: self.report.current_b_nm.into(),
             command_switch_ns: self.report.switch_ns,
-            publish_mono_ns: 0,
+            ..SensorSample::default()
         };
         (msg, truth)
     }

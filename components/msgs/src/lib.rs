@@ -92,7 +92,7 @@ fn put_f64s(out: &mut Vec<u8>, v: &[f64]) {
 /// Sensor samples taken from the plant state at t_k (scheduler → estimator).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::SensorSample::v2")]
+#[type_name("finepoint::SensorSample::v3")]
 pub struct SensorSample {
     /// Control tick k.
     pub tick: u64,
@@ -119,6 +119,18 @@ pub struct SensorSample {
     /// When the actuator switched to `command_current_b_nm`, ns after t_k−1
     /// (the computational delay; 0 = at t_k−1, the period = not at all).
     pub command_switch_ns: u64,
+    /// Reaction-wheel tachometers at t_k: each wheel's speed relative to
+    /// the body about its spin axis, rad/s, in the order of the scenario's
+    /// wheel set (0 for wheels the set does not have; all 0 with the ideal
+    /// torquer).
+    pub wheel_speed_rad_s: [f64; 4],
+    /// Magnetometer: the geomagnetic field at t_k in the body frame, T
+    /// (0 when `magnetometer_valid` is 0).
+    pub magnetometer_b_t: [f64; 3],
+    /// Number of reaction wheels (0 = the ideal body torquer, else 3 or 4).
+    pub wheel_count: u32,
+    /// 1 when the magnetometer produced a sample (only with magnetorquers), else 0.
+    pub magnetometer_valid: u32,
     /// Monotonic clock at publish, ns (timing only).
     pub publish_mono_ns: u64,
 }
@@ -136,6 +148,10 @@ impl Default for SensorSample {
             command_previous_b_nm: [0.0; 3],
             command_current_b_nm: [0.0; 3],
             command_switch_ns: 0,
+            wheel_speed_rad_s: [0.0; 4],
+            magnetometer_b_t: [0.0; 3],
+            wheel_count: 0,
+            magnetometer_valid: 0,
             publish_mono_ns: 0,
         }
     }
@@ -153,6 +169,10 @@ impl Deterministic for SensorSample {
         field("command_previous_b_nm", FieldKind::F64, 3),
         field("command_current_b_nm", FieldKind::F64, 3),
         field("command_switch_ns", FieldKind::U64, 1),
+        field("wheel_speed_rad_s", FieldKind::F64, 4),
+        field("magnetometer_b_t", FieldKind::F64, 3),
+        field("wheel_count", FieldKind::U32, 1),
+        field("magnetometer_valid", FieldKind::U32, 1),
     ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
@@ -165,6 +185,10 @@ impl Deterministic for SensorSample {
         put_f64s(out, &self.command_previous_b_nm);
         put_f64s(out, &self.command_current_b_nm);
         out.extend_from_slice(&self.command_switch_ns.to_le_bytes());
+        put_f64s(out, &self.wheel_speed_rad_s);
+        put_f64s(out, &self.magnetometer_b_t);
+        out.extend_from_slice(&self.wheel_count.to_le_bytes());
+        out.extend_from_slice(&self.magnetometer_valid.to_le_bytes());
     }
 }
 
@@ -311,7 +335,7 @@ pub mod status {
 /// The torque command for [t_k, t_k+1) (controller → scheduler).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::Command::v2")]
+#[type_name("finepoint::Command::v3")]
 pub struct Command {
     /// Control tick k.
     pub tick: u64,
@@ -327,6 +351,15 @@ pub struct Command {
     pub fallback: u32,
     /// Padding (always 0).
     pub reserved: u32,
+    /// Reaction-wheel motor torque commands, N·m, in the order of the
+    /// scenario's wheel set: positive accelerates wheel j about its spin
+    /// axis a_j, so the body feels −τ_j a_j. The flight side's wheel
+    /// allocation fills them so that the wheels produce `torque_b_nm` less
+    /// the magnetorquers' expected torque; all 0 with the ideal torquer.
+    pub wheel_torque_nm: [f64; 4],
+    /// Magnetorquer dipole command, body frame, A·m² (momentum dumping; 0
+    /// without magnetorquers).
+    pub dipole_b_am2: [f64; 3],
     /// Solve time measured around the solver call, ns (timing only).
     pub solve_ns: u64,
     /// Controller compute time for this tick, ns (timing only).
@@ -345,6 +378,8 @@ impl Deterministic for Command {
         field("iterations", FieldKind::U32, 1),
         field("status", FieldKind::U32, 1),
         field("fallback", FieldKind::U32, 1),
+        field("wheel_torque_nm", FieldKind::F64, 4),
+        field("dipole_b_am2", FieldKind::F64, 3),
     ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.tick.to_le_bytes());
@@ -353,5 +388,7 @@ impl Deterministic for Command {
         out.extend_from_slice(&self.iterations.to_le_bytes());
         out.extend_from_slice(&self.status.to_le_bytes());
         out.extend_from_slice(&self.fallback.to_le_bytes());
+        put_f64s(out, &self.wheel_torque_nm);
+        put_f64s(out, &self.dipole_b_am2);
     }
 }

@@ -5,7 +5,7 @@
 use crate::layout::wire_layout;
 use crate::{Command, Estimate, Hello, SensorSample, ERROR_STATES, TYPE_NAME_BYTES};
 
-wire_layout!(SensorSample, "finepoint::SensorSample::v2", {
+wire_layout!(SensorSample, "finepoint::SensorSample::v3", {
     tick: u64, "-", "control tick k; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     gyro_rad_s: [f64; 3], "rad/s", "gyro rate, body frame";
@@ -16,6 +16,10 @@ wire_layout!(SensorSample, "finepoint::SensorSample::v2", {
     command_previous_b_nm: [f64; 3], "N·m", "command held over [t_k−2, t_k−1)";
     command_current_b_nm: [f64; 3], "N·m", "command switched to in [t_k−1, t_k)";
     command_switch_ns: u64, "ns", "switch instant after t_k−1";
+    wheel_speed_rad_s: [f64; 4], "rad/s", "wheel tachometers, relative to the body (0 = no wheel)";
+    magnetometer_b_t: [f64; 3], "T", "geomagnetic field, body frame";
+    wheel_count: u32, "-", "reaction wheels (0 = ideal torquer, 3 or 4)";
+    magnetometer_valid: u32, "-", "1 = magnetometer sample";
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
@@ -36,7 +40,7 @@ wire_layout!(Estimate, "finepoint::Estimate::v2", {
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
-wire_layout!(Command, "finepoint::Command::v2", {
+wire_layout!(Command, "finepoint::Command::v3", {
     tick: u64, "-", "tick k of the Estimate answered; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     torque_b_nm: [f64; 3], "N·m", "commanded body torque for [t_k, t_k+1)";
@@ -44,6 +48,8 @@ wire_layout!(Command, "finepoint::Command::v2", {
     status: u32, "-", "finepoint_msgs::status code";
     fallback: u32, "-", "1 = fallback law replaced a failed solve";
     reserved: u32, "-", "always 0";
+    wheel_torque_nm: [f64; 4], "N·m", "wheel motor torques (body feels −τ_j a_j)";
+    dipole_b_am2: [f64; 3], "A·m²", "magnetorquer dipole, body frame";
     solve_ns: u64, "ns", "timing: solve time";
     compute_ns: u64, "ns", "timing: controller compute time";
     received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";
@@ -52,7 +58,7 @@ wire_layout!(Command, "finepoint::Command::v2", {
 
 wire_layout!(Hello, "finepoint::Hello::v1", {
     magic: u64, "-", "the bytes \"FPHELLO1\" as a little-endian u64";
-    contract_version: u32, "-", "wire-contract version (1)";
+    contract_version: u32, "-", "wire-contract version (2)";
     role: u32, "-", "1 = estimator, 2 = controller";
     pid: u32, "-", "the node's process id";
     reserved: u32, "-", "always 0";

@@ -8,10 +8,12 @@ use finepoint_controller::ControllerConfig;
 use finepoint_estimator::MekfConfig;
 use finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM;
 use finepoint_plant::environment::EnvironmentConfig;
+use finepoint_plant::magnetic::MagnetorquerConfig;
 use finepoint_plant::orbit::KeplerElements;
 use finepoint_plant::spacecraft::SpacecraftConfig;
 use finepoint_plant::time::Epoch;
 use finepoint_plant::validate::{in_range, positive, ConfigError};
+use finepoint_plant::wheels::WheelSetConfig;
 use finepoint_sensors::budget::SensingBudget;
 use finepoint_sensors::gyro::GyroConfig;
 use finepoint_sensors::star_tracker::StarTrackerConfig;
@@ -210,17 +212,49 @@ impl Default for InitialConfig {
     }
 }
 
+/// Which actuator turns the spacecraft (TOML `[actuator] kind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ActuatorKind {
+    /// An ideal body torquer with a per-axis limit (the study's choice; default).
+    #[default]
+    Ideal,
+    /// Reaction wheels (`[actuator.wheels]`), optionally with magnetorquers
+    /// for momentum dumping (`[actuator.magnetorquer]`).
+    ReactionWheels,
+}
+
+fn is_default_wheels(w: &WheelSetConfig) -> bool {
+    *w == WheelSetConfig::default()
+}
+
 /// Actuator configuration.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ActuatorConfig {
-    /// Per-axis torque limit, N·m (default 2e-3).
+    /// `"ideal"` (default) or `"reaction_wheels"`.
+    pub kind: ActuatorKind,
+    /// The ideal torquer's per-axis torque limit, N·m (default 2e-3; not
+    /// used by reaction wheels, whose limits are in `[actuator.wheels]`).
     pub torque_limit_nm: f64,
+    /// The reaction-wheel set (used when `kind = "reaction_wheels"`;
+    /// defaults: the RW400 class of `finepoint_plant::wheels`).
+    #[serde(skip_serializing_if = "is_default_wheels")]
+    pub wheels: WheelSetConfig,
+    /// Magnetorquers for momentum dumping (reaction wheels only; absent =
+    /// none, the wheels' momentum is not managed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub magnetorquer: Option<MagnetorquerConfig>,
 }
 
 impl Default for ActuatorConfig {
     fn default() -> Self {
-        Self { torque_limit_nm: DEFAULT_TORQUE_LIMIT_NM }
+        Self {
+            kind: ActuatorKind::Ideal,
+            torque_limit_nm: DEFAULT_TORQUE_LIMIT_NM,
+            wheels: WheelSetConfig::default(),
+            magnetorquer: None,
+        }
     }
 }
 

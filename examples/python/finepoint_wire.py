@@ -65,6 +65,10 @@ class Estimate(ctypes.Structure):
         ("torque_b_nm", f64 * 3),
         ("torque_rate_b_nm_s", f64 * 3),
         ("actuator_command_b_nm", f64 * 3),
+        ("wheel_speed_rad_s", f64 * 4),
+        ("magnetic_field_b_t", f64 * 3),
+        ("wheel_count", u32),
+        ("magnetic_field_valid", u32),
         ("covariance", f64 * 225),
         ("compute_ns", u64),
         ("received_mono_ns", u64),
@@ -73,7 +77,7 @@ class Estimate(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::Estimate::v2"
+        return "finepoint::Estimate::v3"
 
 
 def command_fields(broken=""):

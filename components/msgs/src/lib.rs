@@ -195,7 +195,7 @@ impl Deterministic for SensorSample {
 /// The estimator's state estimate at t_k (estimator → controller, scheduler).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::Estimate::v2")]
+#[type_name("finepoint::Estimate::v3")]
 pub struct Estimate {
     /// Control tick k.
     pub tick: u64,
@@ -222,6 +222,17 @@ pub struct Estimate {
     /// SensorSample: the last command it switched to), N·m — what acts until
     /// the next command takes effect, for the controller's delay prediction.
     pub actuator_command_b_nm: [f64; 3],
+    /// Reaction-wheel speeds relative to the body at t_k, rad/s (the
+    /// SensorSample's tachometers, passed on for the wheel allocation and
+    /// momentum management; 0 with the ideal torquer).
+    pub wheel_speed_rad_s: [f64; 4],
+    /// Geomagnetic field at t_k, body frame, T (the magnetometer sample
+    /// passed on for the desaturation law; 0 when `magnetic_field_valid` is 0).
+    pub magnetic_field_b_t: [f64; 3],
+    /// Number of reaction wheels (the SensorSample's `wheel_count`).
+    pub wheel_count: u32,
+    /// 1 when `magnetic_field_b_t` holds a magnetometer sample, else 0.
+    pub magnetic_field_valid: u32,
     /// Error-state covariance, row-major 15 × 15, over [δθ, δω, δb, δτ, δτ̇].
     pub covariance: [f64; ERROR_STATES * ERROR_STATES],
     /// Estimator compute time for this tick, ns (timing only).
@@ -245,6 +256,10 @@ impl Default for Estimate {
             torque_b_nm: [0.0; 3],
             torque_rate_b_nm_s: [0.0; 3],
             actuator_command_b_nm: [0.0; 3],
+            wheel_speed_rad_s: [0.0; 4],
+            magnetic_field_b_t: [0.0; 3],
+            wheel_count: 0,
+            magnetic_field_valid: 0,
             covariance: [0.0; ERROR_STATES * ERROR_STATES],
             compute_ns: 0,
             received_mono_ns: 0,
@@ -265,6 +280,10 @@ impl Deterministic for Estimate {
         field("torque_b_nm", FieldKind::F64, 3),
         field("torque_rate_b_nm_s", FieldKind::F64, 3),
         field("actuator_command_b_nm", FieldKind::F64, 3),
+        field("wheel_speed_rad_s", FieldKind::F64, 4),
+        field("magnetic_field_b_t", FieldKind::F64, 3),
+        field("wheel_count", FieldKind::U32, 1),
+        field("magnetic_field_valid", FieldKind::U32, 1),
         field("covariance", FieldKind::F64, ERROR_STATES * ERROR_STATES),
     ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
@@ -278,6 +297,10 @@ impl Deterministic for Estimate {
         put_f64s(out, &self.torque_b_nm);
         put_f64s(out, &self.torque_rate_b_nm_s);
         put_f64s(out, &self.actuator_command_b_nm);
+        put_f64s(out, &self.wheel_speed_rad_s);
+        put_f64s(out, &self.magnetic_field_b_t);
+        out.extend_from_slice(&self.wheel_count.to_le_bytes());
+        out.extend_from_slice(&self.magnetic_field_valid.to_le_bytes());
         put_f64s(out, &self.covariance);
     }
 }

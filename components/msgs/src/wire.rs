@@ -23,7 +23,7 @@ wire_layout!(SensorSample, "finepoint::SensorSample::v3", {
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
-wire_layout!(Estimate, "finepoint::Estimate::v2", {
+wire_layout!(Estimate, "finepoint::Estimate::v3", {
     tick: u64, "-", "tick k of the SensorSample answered; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     valid: u32, "-", "1 = filter initialised";
@@ -34,6 +34,10 @@ wire_layout!(Estimate, "finepoint::Estimate::v2", {
     torque_b_nm: [f64; 3], "N·m", "estimated external torque, body frame";
     torque_rate_b_nm_s: [f64; 3], "N·m/s", "its rate of change";
     actuator_command_b_nm: [f64; 3], "N·m", "command the actuator reports holding";
+    wheel_speed_rad_s: [f64; 4], "rad/s", "wheel speeds relative to the body (tachometers)";
+    magnetic_field_b_t: [f64; 3], "T", "geomagnetic field, body frame (magnetometer)";
+    wheel_count: u32, "-", "reaction wheels (0 = ideal torquer)";
+    magnetic_field_valid: u32, "-", "1 = magnetic_field_b_t holds a sample";
     covariance: [f64; ERROR_STATES * ERROR_STATES], "mixed", "15×15 row-major over [δθ, δω, δb, δτ, δτ̇]";
     compute_ns: u64, "ns", "timing: estimator compute time";
     received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";

@@ -88,6 +88,10 @@ impl EstimatorNode {
         out.torque_b_nm = x.torque_b_nm.into();
         out.torque_rate_b_nm_s = x.torque_rate_b_nm_s.into();
         out.actuator_command_b_nm = s.command_current_b_nm;
+        out.wheel_speed_rad_s = s.wheel_speed_rad_s;
+        out.wheel_count = s.wheel_count;
+        out.magnetic_field_b_t = s.magnetometer_b_t;
+        out.magnetic_field_valid = s.magnetometer_valid;
         out.received_mono_ns = 0;
         out.publish_mono_ns = 0;
         out.compute_ns = start.elapsed().as_nanos() as u64;

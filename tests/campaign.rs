@@ -257,3 +257,21 @@ fn the_campaign_files_set_list_overrides_the_base_scenario_and_the_command_line_
         assert!(t.contains(needle), "expected {needle:?} in: {t}");
     }
 }
+
+#[test]
+fn every_trial_seed_fits_a_toml_integer_so_any_trial_records() {
+    // A trial's scenario, seed included, is written as TOML into its log
+    // header, and a TOML integer is signed 64-bit. Trial 18 of the shipped
+    // sweep drew 15 055 130 740 750 426 902 > i64::MAX before seeds were
+    // cut to 63 bits, and `--trial 18 --record` failed ("cannot serialise
+    // the scenario").
+    let tmp = tempfile::tempdir().unwrap();
+    let file = repo("configs/campaigns/pointing-vs-sensing.toml");
+    let log = tmp.path().join("trial-18.fplog");
+    let o = run_campaign(&file, tmp.path(), &["--trial", "18", "--trials", "2", "--record", log.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+    let line: serde_json::Value = serde_json::from_str(&lines(tmp.path())[0]).unwrap();
+    assert!(line["seed"].as_u64().unwrap() <= i64::MAX as u64, "{line}");
+    let o = finepoint(&["log", log.to_str().unwrap()]);
+    assert!(o.status.success(), "the trial's log does not read: {}", text(&o));
+}

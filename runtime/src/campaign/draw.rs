@@ -69,7 +69,10 @@ pub struct WorldDraw {
 /// Draw trial `index`'s seed, orbit and epoch over `level`.
 pub fn draw_world(plan: &Plan, level: &Scenario, index: u64) -> WorldDraw {
     let mut rng = trial_rng(plan.file.seed, index);
-    let seed = rng.random::<u64>();
+    // 63 bits: a TOML integer is a signed 64-bit one, and the trial's
+    // scenario (with this seed) is written as TOML into its log header and
+    // resolved.toml; a seed above i64::MAX made `--trial K --record` fail.
+    let seed = rng.random::<u64>() >> 1;
     let (mut epoch, mut orbit) = (level.epoch.clone(), level.orbit.clone());
     if let Some(d) = &plan.orbit {
         let (el, e) = d.sample(&mut rng);

@@ -1,0 +1,117 @@
+//! Why pointing cannot stay below the sensing error at the bottom of the
+//! study's sweep, and that the loop reaches what its estimator allows
+//! everywhere else (issue 13, "RMS pointing at or below the total sensing
+//! error over 1e-3…3″").
+//!
+//! The command for [t_k, t_k+1) is computed from the samples up to t_k, so
+//! the true line of sight at t_k+1 is off the best aim by at least the
+//! estimator's one-step prediction error. Its steady state is a closed form
+//! of the filter's model, computed here independently of the filter code:
+//! per line-of-sight axis the chain θ ← ω ← τ ← τ̇ (J the nominal principal
+//! moment, PHYSICS.md), white noise on ω, τ and τ̇ with the estimator's
+//! default densities, and the telescope sample as the mean of θ over its
+//! 1 s exposure (H = [1, −T/2, T²/6J, −T³/24J]), iterated as a Riccati
+//! recursion to its fixed point. That prediction error exceeds the per-axis
+//! sensing σ below ≈ 6.6e-3″ total, so pointing ≤ sensing is out of reach
+//! there for this estimator (its noise densities are what keep it
+//! consistent over the campaign's dispersion, NEES ≈ 15; smaller ones made
+//! the measured pointing worse). The test checks both halves: the limit
+//! (> 1.2 σ at 1e-3″ total), and that the campaign's mean RMS pointing
+//! tracks it over 1e-3…3″ — a loop that lost accuracy anywhere (estimator,
+//! controller, plant coupling) leaves the band.
+
+use nalgebra::{Matrix4, RowVector4, Vector4};
+use std::path::Path;
+mod campaign_common;
+use campaign_common::*;
+
+const ARCSEC_RAD: f64 = 4.848_136_811_095_36e-6;
+
+/// Steady one-step prediction σ of θ over the per-axis σ of the sample.
+fn prediction_over_sigma(sigma_rad: f64, j_kg_m2: f64, q: [f64; 3]) -> f64 {
+    let t = 1.0;
+    let mut a = Matrix4::zeros();
+    (a[(0, 1)], a[(1, 2)], a[(2, 3)]) = (1.0, 1.0 / j_kg_m2, 1.0);
+    // A is nilpotent (A⁴ = 0): Φ(s) = I + As + A²s²/2 + A³s³/6 exactly.
+    let phi = |s: f64| Matrix4::identity() + a * s + a * a * (s * s / 2.0) + a * a * a * (s.powi(3) / 6.0);
+    let qc = Matrix4::from_diagonal(&Vector4::new(0.0, q[0], q[1], q[2]));
+    // Q_d = ∫₀ᵀ Φ(s) Q_c Φ(s)ᵀ ds, Simpson's rule (the integrand is a polynomial of degree 6).
+    let n = 600;
+    let h = t / n as f64;
+    let mut qd = Matrix4::zeros();
+    for i in 0..=n {
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let p = phi(i as f64 * h);
+        qd += p * qc * p.transpose() * (w * h / 3.0);
+    }
+    let f = phi(t);
+    let hrow = RowVector4::new(1.0, -t / 2.0, t * t / (6.0 * j_kg_m2), -t.powi(3) / (24.0 * j_kg_m2));
+    let r = sigma_rad * sigma_rad;
+    let mut p = Matrix4::from_diagonal(&Vector4::new(1e-10, 1e-12, 1e-12, 1e-18));
+    let mut prior = p;
+    for _ in 0..5000 {
+        prior = f * p * f.transpose() + qd;
+        let s = (hrow * prior * hrow.transpose())[(0, 0)] + r;
+        let k = prior * hrow.transpose() / s;
+        p = (Matrix4::identity() - k * hrow) * prior;
+        p = 0.5 * (p + p.transpose());
+    }
+    prior[(0, 0)].sqrt() / sigma_rad
+}
+
+/// The limit for the two line-of-sight axes (body y and z) at a total sensing error.
+fn limit(total_arcsec: f64) -> f64 {
+    let d = finepoint_estimator::MekfConfig::default();
+    let q = [d.rate_noise_rad_s_per_rts.powi(2), d.torque_noise_nm_per_rts.powi(2), d.torque_rate_noise_nm_s_per_rts.powi(2)];
+    let sigma = total_arcsec / 2f64.sqrt() * ARCSEC_RAD;
+    // Nominal principal moments about y and z (PHYSICS.md: the uniform 6U box).
+    let (py, pz) = (prediction_over_sigma(sigma, 0.083333, q), prediction_over_sigma(sigma, 0.108333, q));
+    (0.5 * (py * py + pz * pz)).sqrt()
+}
+
+#[test]
+fn pointing_tracks_the_estimators_one_step_prediction_limit() {
+    let shipped = repo("configs/campaigns/pointing-vs-sensing.toml");
+    let mut v: toml::Value = toml::from_str(&std::fs::read_to_string(&shipped).unwrap()).unwrap();
+    let totals = [1.06e-3, 2.33e-3, 5.12e-3, 1.13e-2, 5.43e-2, 0.2, 1.0, 3.0];
+    let per_axis: Vec<toml::Value> = totals.iter().map(|t| toml::Value::Float(t / 2f64.sqrt())).collect();
+    let sweep = v["sweep"][0].as_table_mut().unwrap();
+    sweep.remove("geometric");
+    sweep.insert("values".into(), toml::Value::Array(per_axis));
+    v["scenario"] = toml::Value::String(repo("configs/paper-demo.toml").display().to_string());
+    v["trials_per_level"] = toml::Value::Integer(2);
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("pvs.toml");
+    std::fs::write(&file, toml::to_string(&v).unwrap()).unwrap();
+    let out: &Path = &tmp.path().join("out");
+    let o = run_campaign(&file, out, &["--transport", "direct"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary_without_throughput(out);
+    let mut table = String::new();
+    let mut rows = Vec::new();
+    for (l, total) in s["levels"].as_array().unwrap().iter().zip(totals) {
+        let mean = l["rms_los_arcsec"]["mean"].as_f64().unwrap() / total;
+        let lim = limit(total);
+        table += &format!(
+            "total {total:.3e}″: mean pointing / sensing {mean:.2}, prediction limit {lim:.2}, ratio {:.2}\n",
+            mean / lim
+        );
+        rows.push((total, mean, lim));
+    }
+    eprint!("{table}");
+    // The limit itself: above the sensing error at the bottom, well below it at the top.
+    assert!(rows[0].2 > 1.2, "{table}");
+    assert!(rows[7].2 < 0.6, "{table}");
+    for (total, mean, lim) in rows {
+        assert!(
+            mean > 0.7 * lim && mean < 1.25 * lim,
+            "at {total}″ the mean pointing is {mean}× sensing, the limit {lim}×:\n{table}"
+        );
+    }
+}

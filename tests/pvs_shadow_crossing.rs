@@ -7,6 +7,13 @@
 //! hypothesis the samples are fused and the trial points at ≈ 1.5× the
 //! sensing error with no rejection — the level's floor of today's loop
 //! (README, "What the sweep shows").
+//!
+//! Trial 120 (five trials per level, 5.4e-2″): a 353 km perigee, where the
+//! drag torque (≈ 3e-7 N·m) turns its rate by ≈ 5e-10 N·m/s within seconds
+//! (Harris–Priester's density changes slope at its table heights). With a
+//! 1e-8 N·m jump hypothesis the filter kept the stale torque rate, the
+//! controller fed it forward and the line of sight ran 2″ off: 30
+//! rejections, 5.4× the sensing error. The default, 3e-8, covers it.
 
 use std::path::Path;
 use std::process::Command;
@@ -31,4 +38,31 @@ fn a_shadow_crossing_does_not_lock_the_fine_telescope_out() {
     assert_eq!(m["telescope_rejected"], 0, "{m}");
     let rms = m["rms_los_arcsec"].as_f64().unwrap();
     assert!(rms <= 2.0 * total, "RMS pointing {rms}″ at total sensing {total}″: {m}");
+}
+
+#[test]
+fn a_drag_torque_kink_at_a_low_perigee_does_not_lock_the_fine_telescope_out() {
+    let campaign = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/campaigns/pointing-vs-sensing.toml");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_finepoint"))
+        .args(["campaign", campaign.to_str().unwrap(), "--trials", "5", "--trial", "120", "--transport", "direct", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let line = std::fs::read_to_string(out.join("trials.jsonl")).unwrap();
+    let t: serde_json::Value = serde_json::from_str(line.lines().next().unwrap()).unwrap();
+    assert_eq!(t["index"], 120);
+    let total = t["sensing_per_axis_arcsec"].as_f64().unwrap() * 2f64.sqrt();
+    assert!((total - 1e-4 * 1.3f64.powi(24)).abs() < 1e-12, "level {total}″");
+    let perigee_km = {
+        let o = &t["dispersed"]["orbit"];
+        o["semi_major_axis_km"].as_f64().unwrap() * (1.0 - o["eccentricity"].as_f64().unwrap()) - 6378.1363
+    };
+    assert!(perigee_km < 360.0, "the trial's perigee is {perigee_km} km: not the low-perigee case");
+    let m = &t["metrics"];
+    assert!(m["telescope_rejected"].as_u64().unwrap() <= 1, "{m}");
+    let rms = m["rms_los_arcsec"].as_f64().unwrap();
+    assert!(rms <= 1.2 * total, "RMS pointing {rms}″ at total sensing {total}″: {m}");
 }

@@ -100,7 +100,7 @@ pub struct MekfConfig {
     pub acquisition_gate_floor_arcsec: f64,
     /// The disturbance-jump hypothesis of the χ² gate: the largest 1σ per
     /// axis of a step in the external torque the smooth random-walk model
-    /// does not expect, N·m (default 1e-8; 0 = off). A star-tracker or
+    /// does not expect, N·m (default 3e-8; 0 = off). A star-tracker or
     /// telescope sample that fails its gate is tested again with the
     /// covariance of the smallest such step that explains it (module
     /// `jump`); if one up to this size does, the dynamics model was wrong,
@@ -113,6 +113,16 @@ pub struct MekfConfig {
     /// the τ̇ random walk's 1σ over its ≈ 10 s) made the plain gate reject
     /// 1e-3″ samples in runs of ten while the line of sight drifted 0.25″
     /// (README). A 30″ outlier fails the gate under this hypothesis too.
+    /// Raised from 1e-8 to 3e-8 after the same campaign at 5 trials per
+    /// level showed a second kind of jump the first did not cover: a low
+    /// perigee's drag torque (≈ 3e-7 N·m) whose rate turns by ≈ 5e-10
+    /// N·m/s within seconds (Harris–Priester's piecewise-exponential density
+    /// changes slope at its table heights); with 1e-8 the filter fed the
+    /// stale torque rate forward, the line of sight ran 2″ off and the gate
+    /// rejected 112 samples in 4 trials at 5.4e-2…9.2e-2″ (worst 5.4×
+    /// sensing); with 3e-8 one sample, worst 1.23× (README). A 3e-8 N·m step
+    /// moves the line of sight ≈ 0.1″ in 2 s, so outliers of a few tenths
+    /// of an arcsecond and more are still rejected; paper-demo is bit-identical.
     pub disturbance_jump_nm: f64,
     /// Duration of the torque ramp in the jump hypothesis, s (default 10,
     /// a LEO penumbra crossing): the step's torque-rate part is
@@ -139,7 +149,7 @@ impl Default for MekfConfig {
             acquisition_reset_after_s: 10.0,
             acquisition_window_s: 60.0,
             acquisition_gate_floor_arcsec: 1.0,
-            disturbance_jump_nm: 1e-8,
+            disturbance_jump_nm: 3e-8,
             disturbance_jump_ramp_s: 10.0,
         }
     }

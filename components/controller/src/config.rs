@@ -87,6 +87,24 @@ pub struct ControllerConfig {
     /// iteration a solve may overrun by — clarabel checks the limit after
     /// each iteration).
     pub solve_time_fraction: f64,
+    /// Reaction wheels, 4-wheel sets: the bias speed the null-space term
+    /// drives every wheel towards (wheel j to sign(n_j)·bias), rpm (default
+    /// 1000, 20 % of the RW400's 5000 rpm: far from the zero crossing, 80 %
+    /// of the speed range left for momentum). See [`crate::wheels`].
+    pub wheel_bias_speed_rpm: f64,
+    /// Reaction wheels, 4-wheel sets: gain k_ns of the null-space speed law,
+    /// 1/s (default 0.1: time constant 10 s, and a droop of the bias under
+    /// bearing friction of τ_f/(k_ns J_w) ≈ 3 rad/s for the RW400 at 1000 rpm).
+    pub wheel_null_gain_per_s: f64,
+    /// Reaction wheels, 4-wheel sets: cap of the null-space torque on each
+    /// wheel as a fraction of the wheel torque limit, [0, 0.5] (default
+    /// 0.05); the controller's torque box gives up this share.
+    pub wheel_null_torque_fraction: f64,
+    /// Magnetorquer momentum dumping: gain k of the cross-product law
+    /// m = k (h_w × B̃)/|B̃|², 1/s (default 1e-3: the wheel momentum across
+    /// the field decays with a 1000 s time constant, 0.18 of the ISS-like
+    /// orbit's 5570 s, so an orbit's secular build-up is dumped within it).
+    pub desaturation_gain_per_s: f64,
 }
 
 impl Default for ControllerConfig {
@@ -104,6 +122,10 @@ impl Default for ControllerConfig {
             exact_fast_path: false,
             solve_time_limit_s: None,
             solve_time_fraction: 0.5,
+            wheel_bias_speed_rpm: 1000.0,
+            wheel_null_gain_per_s: 0.1,
+            wheel_null_torque_fraction: 0.05,
+            desaturation_gain_per_s: 1e-3,
         }
     }
 }
@@ -121,6 +143,10 @@ impl ControllerConfig {
             in_range("solve_time_limit_s", t, 1e-9, 3600.0)?;
         }
         in_range("solve_time_fraction", self.solve_time_fraction, 1e-6, 1.0)?;
+        in_range("wheel_bias_speed_rpm", self.wheel_bias_speed_rpm, 0.0, 100_000.0)?;
+        in_range("wheel_null_gain_per_s", self.wheel_null_gain_per_s, 0.0, 10.0)?;
+        in_range("wheel_null_torque_fraction", self.wheel_null_torque_fraction, 0.0, 0.5)?;
+        in_range("desaturation_gain_per_s", self.desaturation_gain_per_s, 0.0, 1.0)?;
         Ok(())
     }
 

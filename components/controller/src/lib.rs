@@ -27,6 +27,7 @@ mod lqr;
 mod model;
 pub mod mpc;
 mod riccati;
+pub mod wheels;
 
 pub use config::{ControllerConfig, ControllerKind, SolverPreset};
 pub use dare::{solve_dare, DareError};

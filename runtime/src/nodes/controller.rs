@@ -7,8 +7,16 @@
 //! Estimate; the linear model, exact ZOH) and
 //! solves from there: the control period is still the ZOH interval, so the
 //! prediction makes the delayed loop the undelayed one shifted by d.
+//!
+//! With reaction wheels (the scenario's `kind = "reaction_wheels"` and an
+//! Estimate that reports wheels, `wheel_count > 0`) the law's net body
+//! torque is then turned into wheel motor torques and a magnetorquer dipole
+//! by the flight model's [`WheelCommander`], so that
+//! −Σ τ_j a_j + m × B̃ = `torque_b_nm`; with the ideal torquer both stay 0
+//! and the Command is what it was without wheels.
 
 use crate::scenario::Scenario;
+use finepoint_controller::wheels::WheelCommander;
 use finepoint_controller::{ControlInput, ControllerKind, Lqr, Mpc, MpcError, MpcStatus, PointingModel};
 use finepoint_msgs::{status, Command, Estimate};
 use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
@@ -30,6 +38,8 @@ pub struct ControllerNode {
     delay_s: f64,
     delay: std::time::Duration,
     delay_every: u64,
+    /// Allocation and momentum dumping (reaction wheels only).
+    wheels: Option<WheelCommander>,
 }
 
 impl ControllerNode {
@@ -41,6 +51,10 @@ impl ControllerNode {
         cfg.torque_limit_nm = flight.torque_limit_nm;
         let delay_s = scn.timing.compute_delay_s;
         let delay_model = (delay_s > 0.0).then(|| PointingModel::new(&flight.inertia_b_kg_m2, delay_s));
+        let wheels = match &flight.wheels {
+            Some(set) => Some(WheelCommander::new(set, flight.magnetorquer.as_ref(), &cfg)?),
+            None => None,
+        };
         let law = match cfg.kind {
             ControllerKind::Mpc => Law::Mpc(Box::new(Mpc::new(&model, &cfg)?)),
             ControllerKind::Lqr => Law::Lqr(Box::new(Lqr::new(&model, &cfg)?)),
@@ -52,6 +66,7 @@ impl ControllerNode {
             delay_s,
             delay: std::time::Duration::from_secs_f64(scn.timing.controller_delay_s),
             delay_every: scn.timing.controller_delay_every,
+            wheels,
         })
     }
 
@@ -62,6 +77,11 @@ impl ControllerNode {
             Law::Mpc(m) => m.lqr(),
             Law::Lqr(l) => l,
         }
+    }
+
+    /// The wheel allocation and desaturation law (None with the ideal torquer).
+    pub fn wheels(&self) -> Option<&WheelCommander> {
+        self.wheels.as_ref()
     }
 
     /// Solver constructions so far (0 for LQR).
@@ -138,6 +158,12 @@ impl ControllerNode {
             }
         };
         cmd.torque_b_nm = torque.into();
+        if let Some(w) = self.wheels.as_ref().filter(|_| e.wheel_count > 0) {
+            let field = Vector3::from(e.magnetic_field_b_t);
+            let c = w.command(&torque, &e.wheel_speed_rad_s, &field, e.magnetic_field_valid != 0);
+            cmd.wheel_torque_nm = c.wheel_torque_nm;
+            cmd.dipole_b_am2 = c.dipole_b_am2.into();
+        }
         if !self.delay.is_zero() && e.tick % self.delay_every == 0 {
             // The test knob of [timing]: a deliberately slow controller.
             std::thread::sleep(self.delay);

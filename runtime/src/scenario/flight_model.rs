@@ -17,13 +17,25 @@
 //!   a guide-star-sensor misalignment becomes a pointing bias of up to its
 //!   size — as on a spacecraft whose fine-guidance sensor is not calibrated
 //!   against its instrument.
+//!
+//! With `[actuator] kind = "reaction_wheels"` the flight model also holds
+//! the wheel set the flight software allocates to — the scenario's nominal
+//! `[actuator.wheels]` (spin axes, rotor inertia, torque limit; never a
+//! dispersed plant set) — and its magnetorquers, and the controller's
+//! torque limit defaults to the box the wheel allocation can always reach
+//! (`finepoint_controller::wheels::torque_box`; an explicit
+//! `torque_limit_nm` still wins).
 
+use super::config::ActuatorKind;
 use super::Scenario;
 use crate::seeds::trial_rng;
+use finepoint_controller::wheels::WheelCommander;
 use finepoint_plant::attitude::RigidBody;
+use finepoint_plant::magnetic::MagnetorquerConfig;
 use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::spacecraft::{is_physical_inertia, InertiaDispersion};
 use finepoint_plant::validate::{in_range, positive, ConfigError};
+use finepoint_plant::wheels::WheelSetConfig;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use rand_distr::{Distribution, UnitSphere};
 use serde::{Deserialize, Serialize};
@@ -48,7 +60,8 @@ pub struct FlightModelConfig {
     /// dispersion — never the dispersed truth).
     pub inertia_kg_m2: Option<[[f64; 3]; 3]>,
     /// Per-axis torque limit the controller assumes, N·m (default: the
-    /// actuator's `actuator.torque_limit_nm`).
+    /// actuator's `actuator.torque_limit_nm`; with reaction wheels the
+    /// allocation's conservative box, `finepoint_controller::wheels::torque_box`).
     pub torque_limit_nm: Option<f64>,
     /// 1σ error of each believed principal moment, % (default 0).
     pub inertia_error_pct: f64,
@@ -67,6 +80,13 @@ pub struct FlightModel {
     pub inertia_b_kg_m2: Matrix3<f64>,
     /// Torque limit the controller assumes, N·m.
     pub torque_limit_nm: f64,
+    /// The reaction-wheel set the flight side allocates to (the nominal
+    /// `[actuator.wheels]`), with `kind = "reaction_wheels"`; None with the
+    /// ideal torquer.
+    pub wheels: Option<WheelSetConfig>,
+    /// The magnetorquers the desaturation law commands (reaction wheels with
+    /// `[actuator.magnetorquer]` only).
+    pub magnetorquer: Option<MagnetorquerConfig>,
 }
 
 /// The sensors' true mountings, which the flight side does not know: only
@@ -144,7 +164,15 @@ impl Scenario {
         } else {
             nominal.inertia_b_kg_m2
         };
-        Ok(FlightModel { inertia_b_kg_m2, torque_limit_nm: cfg.torque_limit_nm.unwrap_or(self.actuator.torque_limit_nm) })
+        let (wheels, magnetorquer) = match self.actuator.kind {
+            ActuatorKind::Ideal => (None, None),
+            ActuatorKind::ReactionWheels => (Some(self.actuator.wheels.clone()), self.actuator.magnetorquer.clone()),
+        };
+        let default_limit = match &wheels {
+            Some(set) => WheelCommander::new(set, magnetorquer.as_ref(), &self.controller)?.torque_box_nm(),
+            None => self.actuator.torque_limit_nm,
+        };
+        Ok(FlightModel { inertia_b_kg_m2, torque_limit_nm: cfg.torque_limit_nm.unwrap_or(default_limit), wheels, magnetorquer })
     }
 
     /// The true sensor mountings of this scenario (for the plant only).

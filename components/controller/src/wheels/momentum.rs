@@ -34,7 +34,10 @@
 //! average over 2/3 of it, the law holds |h_w| near
 //! 6.8e-8 / (2/3 · 1e-3) ≈ 1e-4 N·m·s (0.2 % of one RW400's 0.05 N·m·s)
 //! with a 1000 s time constant, 0.18 orbit: an orbit's build-up is dumped
-//! within that orbit. The dipole this takes, k|h_w⊥|/|B̃| ≈ 1e-3 · 1e-4 /
+//! within that orbit. tests/wheel_desaturation_orbit.rs flies it (that
+//! torque, the plant's dipole field along the orbit, ideal wheels): 1.25e-4
+//! N·m·s after two orbits against 7.6e-4 undumped, and 1.25e-2 N·m·s (25 %
+//! of capacity) at 100× the torque. The dipole this takes, k|h_w⊥|/|B̃| ≈ 1e-3 · 1e-4 /
 //! 2.5e-5 T ≈ 4e-3 A·m², is 1 % of the 0.4 A·m² limit.
 //!
 //! ```

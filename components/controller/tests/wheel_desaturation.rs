@@ -47,8 +47,8 @@ fn clipping_keeps_the_direction_and_meets_the_limit() {
         let b = random_vec(&mut rng, 3e-5);
         let raw = unclipped.dipole_b_am2(&h, &b, true).dipole_b_am2;
         let m = d.dipole_b_am2(&h, &b, true);
-        for i in 0..3 {
-            assert!(m.dipole_b_am2[i].abs() <= lim[i] * (1.0 + 1e-12), "axis {i}: {}", m.dipole_b_am2[i]);
+        for (i, (mi, li)) in m.dipole_b_am2.iter().zip(&lim).enumerate() {
+            assert!(mi.abs() <= li * (1.0 + 1e-12), "axis {i}: {mi}");
         }
         if m.scale < 1.0 {
             clipped += 1;

@@ -55,10 +55,10 @@ fn fly(layout: WheelLayout, dist: Vector3<f64>, gain: f64) -> Outcome {
         if c.dipole_scale < 1.0 {
             out.clipped_steps += 1;
         }
-        for j in 0..set.count() {
-            speeds[j] += c.wheel_torque_nm[j] / set.inertia_kg_m2 * dt;
+        for (s, tau) in speeds.iter_mut().zip(c.wheel_torque_nm).take(set.count()) {
+            *s += tau / set.inertia_kg_m2 * dt;
             if layout == WheelLayout::Pyramid {
-                out.min_speed = out.min_speed.min(speeds[j].abs());
+                out.min_speed = out.min_speed.min(s.abs());
             }
         }
         let h = w.wheel_momentum_b_nms(&speeds).norm();

@@ -30,7 +30,10 @@ fn pyramid_null_vector_is_the_closed_form_at_any_cant() {
             assert!((bj - s * 1000.0 * RPM_TO_RAD_S).abs() < 1e-12);
         }
     }
-    assert!(WheelAllocator::new(&WheelSetConfig::ideal(WheelLayout::Orthogonal), 1000.0, 0.1, 0.0).unwrap().null_vector().is_none());
+    assert!(WheelAllocator::new(&WheelSetConfig::ideal(WheelLayout::Orthogonal), 1000.0, 0.1, 0.0)
+        .unwrap()
+        .null_vector()
+        .is_none());
 }
 
 #[test]

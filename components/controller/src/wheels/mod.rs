@@ -71,7 +71,11 @@ impl WheelCommander {
     /// Build from the flight model's wheel set, its magnetorquers (None:
     /// no momentum dumping) and the `[controller]` wheel keys. Errors name
     /// the key whose value this set cannot use.
-    pub fn new(set: &WheelSetConfig, magnetorquer: Option<&MagnetorquerConfig>, cfg: &ControllerConfig) -> Result<Self, ConfigError> {
+    pub fn new(
+        set: &WheelSetConfig,
+        magnetorquer: Option<&MagnetorquerConfig>,
+        cfg: &ControllerConfig,
+    ) -> Result<Self, ConfigError> {
         set.validate().map_err(|e| e.under("actuator.wheels"))?;
         let allocator = WheelAllocator::new(
             set,
@@ -122,12 +126,19 @@ impl WheelCommander {
 
     /// Wheel torques and dipole for the wanted body torque `torque_b_nm`,
     /// measured speeds and magnetometer field (allocation-free).
-    pub fn command(&self, torque_b_nm: &Vector3<f64>, speed_rad_s: &WheelVector, field_b_t: &Vector3<f64>, field_valid: bool) -> WheelCommand {
+    pub fn command(
+        &self,
+        torque_b_nm: &Vector3<f64>,
+        speed_rad_s: &WheelVector,
+        field_b_t: &Vector3<f64>,
+        field_valid: bool,
+    ) -> WheelCommand {
         let dipole = match &self.desaturation {
             Some(d) => d.dipole_b_am2(&self.wheel_momentum_b_nms(speed_rad_s), field_b_t, field_valid),
             None => DipoleCommand { dipole_b_am2: Vector3::zeros(), scale: 1.0 },
         };
-        let magnetic = if dipole.dipole_b_am2 == Vector3::zeros() { Vector3::zeros() } else { dipole.dipole_b_am2.cross(field_b_t) };
+        let magnetic =
+            if dipole.dipole_b_am2 == Vector3::zeros() { Vector3::zeros() } else { dipole.dipole_b_am2.cross(field_b_t) };
         let wheels = self.allocator.allocate(&(torque_b_nm - magnetic), speed_rad_s);
         WheelCommand {
             wheel_torque_nm: wheels.torque_nm,

@@ -108,7 +108,8 @@ impl Desaturation {
     /// `field_b_t` (`field_valid`: the magnetometer sample is valid).
     pub fn dipole_b_am2(&self, h_w_b_nms: &Vector3<f64>, field_b_t: &Vector3<f64>, field_valid: bool) -> DipoleCommand {
         let b2 = field_b_t.norm_squared();
-        if !field_valid || !(b2.is_finite() && b2 >= MIN_FIELD_T * MIN_FIELD_T) || !h_w_b_nms.iter().all(|h| h.is_finite()) {
+        let usable = field_valid && b2.is_finite() && b2 >= MIN_FIELD_T * MIN_FIELD_T;
+        if !usable || !h_w_b_nms.iter().all(|h| h.is_finite()) {
             return DipoleCommand::zero();
         }
         let m = h_w_b_nms.cross(field_b_t) * (self.gain_per_s / b2);

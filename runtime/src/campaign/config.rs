@@ -156,7 +156,16 @@ impl FlightMismatchConfig {
     }
 }
 
-/// One sweep axis: a numeric scenario key and its values.
+/// One sweep axis: a numeric scenario key and its values, and optionally
+/// further keys set from the same value (`also`), so that one axis moves
+/// several keys together — e.g. a wheel's static and dynamic imbalance:
+///
+/// ```toml
+/// [[sweep]]
+/// key = "actuator.wheels.static_imbalance_kg_m"
+/// geometric = { first = 5e-8, ratio = 2.154434690031884, count = 7 }
+/// also = [{ key = "actuator.wheels.dynamic_imbalance_kg_m2", scale = 0.01 }]
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepAxis {
@@ -168,6 +177,21 @@ pub struct SweepAxis {
     /// Or generated: scale × first × ratio^k, k = 0 … count−1.
     #[serde(default)]
     pub geometric: Option<Geometric>,
+    /// Linked keys: each is set to its `scale` × the axis's value at every
+    /// level (absent: the axis sets its own key only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub also: Vec<LinkedKey>,
+}
+
+/// A scenario key a sweep axis sets besides its own, from the same value.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkedKey {
+    /// Dotted scenario key.
+    pub key: String,
+    /// The key's value is `scale` × the axis's value (default 1).
+    #[serde(default = "one")]
+    pub scale: f64,
 }
 
 /// A geometric sequence of sweep values.
@@ -197,6 +221,12 @@ impl SweepAxis {
             (None, Some(g)) => (0..g.count).map(|k| g.scale * g.first * g.ratio.powi(k as i32)).collect(),
             (None, None) => vec![],
         }
+    }
+
+    /// Every key the axis sets at value `x`, with the value it sets: its
+    /// own key (`x`), then each linked key (`scale × x`), in file order.
+    pub fn assignments(&self, x: f64) -> impl Iterator<Item = (&str, f64)> {
+        std::iter::once((self.key.as_str(), x)).chain(self.also.iter().map(move |l| (l.key.as_str(), l.scale * x)))
     }
 }
 
@@ -277,10 +307,24 @@ impl CampaignFile {
         for (k, v) in self.flight_model.set_knobs() {
             non_negative(&format!("flight_model.{k}"), v)?;
         }
+        let mut seen: Vec<(String, &str)> = Vec::new();
         for (i, axis) in self.sweep.iter().enumerate() {
             let key = |k: &str| format!("sweep[{i}].{k}");
-            if axis.key.split('.').any(|s| s.trim().is_empty()) {
-                return Err(ConfigError::new(key("key"), format!("\"{}\"", axis.key), "a dotted scenario key"));
+            let named = std::iter::once((key("key"), axis.key.as_str()))
+                .chain(axis.also.iter().enumerate().map(|(j, l)| (key(&format!("also[{j}].key")), l.key.as_str())));
+            for (at, k) in named {
+                if k.split('.').any(|s| s.trim().is_empty()) {
+                    return Err(ConfigError::new(at, format!("\"{k}\""), "a dotted scenario key"));
+                }
+                if let Some((first, _)) = seen.iter().find(|(_, s)| *s == k) {
+                    return Err(ConfigError::new(at, format!("\"{k}\""), format!("a key no other sweep key sets (`{first}` sets it)")));
+                }
+                seen.push((at, k));
+            }
+            for (j, l) in axis.also.iter().enumerate() {
+                if !(l.scale.is_finite() && l.scale != 0.0) {
+                    return Err(ConfigError::new(key(&format!("also[{j}].scale")), l.scale, "a finite non-zero number"));
+                }
             }
             match (&axis.values, &axis.geometric) {
                 (Some(_), Some(_)) | (None, None) => {

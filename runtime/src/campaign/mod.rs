@@ -25,6 +25,7 @@ mod config;
 mod direct;
 mod dotted;
 mod draw;
+mod figure;
 mod kind;
 mod merge;
 mod plan;
@@ -36,7 +37,7 @@ mod trial;
 
 pub use config::{
     CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, OrbitDispersionConfig,
-    SpacecraftDispersionConfig, SpectrumConfig, SweepAxis,
+    LinkedKey, SpacecraftDispersionConfig, SpectrumConfig, SweepAxis,
 };
 pub use direct::run_direct;
 pub use dotted::{set_dotted, DottedKeyError};
@@ -45,7 +46,7 @@ pub use merge::{collect_shards, merge, MergeError, Shards};
 pub use plan::{Level, LevelInfo, Plan};
 pub use pool::{run_pool, PoolRun, TrialOutcome};
 pub use report::{parse_lines, write_outputs, Manifest, SpectrumManifest, Work};
-pub use summary::{summarise, CampaignSummary, CsvRow, LevelSummary, LineMetrics, Stats, Throughput, TrialLine};
+pub use summary::{summarise, CampaignSummary, CsvRow, LevelSummary, LineMetrics, Stats, SweepPoint, Throughput, TrialLine};
 pub use trial::{TrialMetrics, TrialRecord};
 
 use finepoint_plant::validate::ConfigError;

@@ -17,10 +17,22 @@ use std::path::{Path, PathBuf};
 /// What a level is, as reported (and stored in every shard's manifest).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LevelInfo {
-    /// The sweep values of this level, by dotted key.
+    /// The sweep values of this level, by dotted key: one per axis, in axis order.
     pub values: Vec<(String, f64)>,
+    /// The linked keys the axes set from those values (`[[sweep]] also`),
+    /// with the value each got, in axis and file order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub linked: Vec<(String, f64)>,
     /// The telescope's per-axis 1σ at this level, arcsec (null if the level is invalid).
     pub sensing_per_axis_arcsec: Option<f64>,
+}
+
+impl LevelInfo {
+    /// Every scenario key the level's sweep set and its value: the axes'
+    /// keys, then the linked keys.
+    pub fn set_values(&self) -> impl Iterator<Item = (&str, f64)> {
+        self.values.iter().chain(&self.linked).map(|(k, v)| (k.as_str(), *v))
+    }
 }
 
 /// One level: its description and its scenario (or why it has none).
@@ -69,6 +81,29 @@ fn cartesian(axes: &[(String, Vec<f64>)]) -> Vec<Vec<(String, f64)>> {
             .collect();
     }
     out
+}
+
+/// The campaign file's name of key `j` of sweep axis `i` (0: the axis's own key).
+fn sweep_key_name(i: usize, j: usize) -> String {
+    if j == 0 {
+        format!("sweep[{i}].key")
+    } else {
+        format!("sweep[{i}].also[{}].key", j - 1)
+    }
+}
+
+/// The first sweep key (its campaign-file name, the key, toml's message)
+/// that the scenario refuses when it alone is set on `base` at its level
+/// value `values` — an unknown key or one of another type.
+fn refused_sweep_key(file: &CampaignFile, base: &toml::Value, values: &[(String, f64)]) -> Option<(String, String, String)> {
+    file.sweep.iter().zip(values).enumerate().find_map(|(i, (axis, (_, x)))| {
+        axis.assignments(*x).enumerate().find_map(|(j, (key, value))| {
+            let mut v = base.clone();
+            set_dotted(&mut v, key, value).ok()?;
+            let refused = toml::Value::try_into::<Scenario>(v).err()?;
+            Some((sweep_key_name(i, j), key.to_string(), refused.message().to_string()))
+        })
+    })
 }
 
 impl Plan {
@@ -147,18 +182,30 @@ impl Plan {
         let mut levels = Vec::new();
         for (li, values) in cartesian(&axes).into_iter().enumerate() {
             let mut v = base_value.clone();
-            for (i, (key, x)) in values.iter().enumerate() {
-                set_dotted(&mut v, key, *x).map_err(|e| CampaignError::Key {
-                    path: path.to_path_buf(),
-                    key: format!("sweep[{i}].key"),
-                    message: e.to_string(),
-                })?;
+            let mut linked = Vec::new();
+            for (i, (axis, (_, x))) in file.sweep.iter().zip(&values).enumerate() {
+                for (j, (key, value)) in axis.assignments(*x).enumerate() {
+                    set_dotted(&mut v, key, value).map_err(|e| CampaignError::Key {
+                        path: path.to_path_buf(),
+                        key: sweep_key_name(i, j),
+                        message: e.to_string(),
+                    })?;
+                    if j > 0 {
+                        linked.push((key.to_string(), value));
+                    }
+                }
             }
-            // Unknown keys and wrong types are the campaign file's error.
-            let scn: Scenario = v.try_into().map_err(|e: toml::de::Error| CampaignError::Key {
-                path: path.to_path_buf(),
-                key: if file.sweep.is_empty() { "flight_model".into() } else { "sweep".into() },
-                message: format!("level {li}: the scenario does not accept it: {}", e.message()),
+            // Unknown keys and wrong types are the campaign file's error,
+            // named by the sweep key that the scenario refuses on its own.
+            let scn: Scenario = v.try_into().map_err(|e: toml::de::Error| {
+                let (key, message) = match refused_sweep_key(&file, &base_value, &values) {
+                    Some((at, key, m)) => (at, format!("level {li}: the scenario does not accept `{key}`: {m}")),
+                    None => (
+                        if file.sweep.is_empty() { "flight_model".into() } else { "sweep".into() },
+                        format!("level {li}: the scenario does not accept it: {}", e.message()),
+                    ),
+                };
+                CampaignError::Key { path: path.to_path_buf(), key, message }
             })?;
             // Out-of-range values fail the level's trials, recorded.
             let scenario = scn.validate().map(|_| scn.clone()).map_err(|e| format!("invalid level {li}: {e}"));
@@ -172,7 +219,7 @@ impl Plan {
                         .map(|t| t.sigma_rad() / ARCSEC_RAD),
                 }),
             };
-            levels.push(Level { info: LevelInfo { values, sensing_per_axis_arcsec: sensing }, scenario });
+            levels.push(Level { info: LevelInfo { values, linked, sensing_per_axis_arcsec: sensing }, scenario });
         }
         let trials_per_level = trials_override.unwrap_or(file.trials_per_level);
         if levels.len() as u64 * trials_per_level > super::config::MAX_TRIALS {

@@ -7,9 +7,7 @@ use super::plan::LevelInfo;
 use super::summary::{summarise, CampaignSummary, Throughput, TrialLine};
 use super::CampaignError;
 use crate::output::OutputDir;
-use crate::plot::{LogLogChart, Series, PALETTE};
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
 
 /// What a shard ran, for throughput (summed by merge).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -82,7 +80,7 @@ pub fn write_outputs(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> 
     out.write_bytes("trials.jsonl", jsonl.as_bytes())?;
     out.write_json("summary.json", &summary)?;
     out.write_csv("summary.csv", &summary.csv_rows())?;
-    plot(&summary, out)?;
+    super::figure::write_summary_svg(&summary, &manifest.levels, out)?;
     out.write_json("campaign.json", manifest)?;
     Ok(summary)
 }
@@ -109,28 +107,4 @@ pub fn parse_json_lines<T: serde::de::DeserializeOwned>(
             })
         })
         .collect()
-}
-
-fn plot(s: &CampaignSummary, out: &OutputDir) -> Result<PathBuf, CampaignError> {
-    let pts = |f: &dyn Fn(&super::summary::LevelSummary) -> Option<f64>| -> Vec<(f64, f64)> {
-        s.levels.iter().filter_map(|l| Some((l.sensing_total_arcsec?, f(l)?))).filter(|(_, y)| *y > 0.0).collect()
-    };
-    let series = |name: &str, points, color, dashed| Series { name: name.to_string(), points, color, dashed };
-    let diagonal: Vec<(f64, f64)> = pts(&|l| l.sensing_total_arcsec);
-    let chart = LogLogChart {
-        title: format!("{}: RMS pointing vs sensing error ({} trials, {} failed)", s.campaign, s.trials, s.failed),
-        x_label: "total sensing error, √2 × per-axis 1σ [arcsec]".into(),
-        y_label: "RMS line-of-sight error, measured window [arcsec]".into(),
-        series: vec![
-            series("mean", pts(&|l| l.rms_los_arcsec.mean), PALETTE[0], false),
-            series("mean + 3σ", pts(&|l| l.rms_los_arcsec.upper), PALETTE[1], true),
-            series("mean − 3σ (where > 0)", pts(&|l| l.rms_los_arcsec.lower), PALETTE[1], true),
-            series("min", pts(&|l| l.rms_los_arcsec.min), PALETTE[2], true),
-            series("max", pts(&|l| l.rms_los_arcsec.max), PALETTE[3], true),
-            series("pointing = sensing", diagonal, PALETTE[5], false),
-        ],
-        vlines: vec![],
-        hlines: vec![],
-    };
-    Ok(chart.write(out, "summary.svg")?)
 }

@@ -4,6 +4,7 @@
 
 use super::plan::LevelInfo;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// Statistics over a level's successful trials (null when there are none).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -57,6 +58,31 @@ pub struct LevelSummary {
     pub rms_los_arcsec: Stats,
     /// RMS line-of-sight error over the whole run (warmup included), arcsec.
     pub rms_los_whole_arcsec: Stats,
+    /// The level's place on the sweep (absent without a sweep).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<SweepPoint>,
+}
+
+/// Where a level sits on the campaign's sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepPoint {
+    /// The first sweep axis's dotted scenario key (summary.svg's x axis
+    /// when the sweep leaves the sensing error unchanged).
+    pub key: String,
+    /// Its value at this level.
+    pub value: f64,
+    /// Every key the level's sweep set and its value (all axes and their
+    /// linked keys).
+    pub set: BTreeMap<String, f64>,
+}
+
+impl SweepPoint {
+    /// The point of a level, if the campaign sweeps.
+    pub fn of(info: &LevelInfo) -> Option<Self> {
+        let (key, value) = info.values.first()?;
+        let set = info.set_values().map(|(k, v)| (k.to_string(), v)).collect();
+        Some(Self { key: key.clone(), value: *value, set })
+    }
 }
 
 /// How fast the campaign ran (the only part that differs between runs).
@@ -133,6 +159,10 @@ pub struct CsvRow {
     pub rms_los_whole_mean_arcsec: Option<f64>,
     /// Its standard deviation.
     pub rms_los_whole_std_arcsec: Option<f64>,
+    /// The first sweep axis's key (empty without a sweep).
+    pub sweep_key: Option<String>,
+    /// Its value at this level.
+    pub sweep_value: Option<f64>,
 }
 
 /// Summarise trial lines sorted by index over `levels`.
@@ -151,6 +181,7 @@ pub fn summarise(campaign: &str, levels: &[LevelInfo], trials: &[TrialLine], thr
                 failed: of_level.iter().filter(|t| t.status != "ok").count() as u64,
                 rms_los_arcsec: Stats::of(&pick(|m| m.rms_los_arcsec)),
                 rms_los_whole_arcsec: Stats::of(&pick(|m| m.rms_los_whole_arcsec)),
+                sweep: SweepPoint::of(info),
             }
         })
         .collect::<Vec<_>>();
@@ -181,6 +212,8 @@ impl CampaignSummary {
                 rms_los_max_arcsec: l.rms_los_arcsec.max,
                 rms_los_whole_mean_arcsec: l.rms_los_whole_arcsec.mean,
                 rms_los_whole_std_arcsec: l.rms_los_whole_arcsec.std,
+                sweep_key: l.sweep.as_ref().map(|p| p.key.clone()),
+                sweep_value: l.sweep.as_ref().map(|p| p.value),
             })
             .collect()
     }

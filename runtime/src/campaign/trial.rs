@@ -2,9 +2,11 @@
 //! measured window and the whole run, and whether it failed and why.
 
 use super::draw::Dispersed;
+use super::plan::LevelInfo;
 use crate::run_report::RunStats;
 use finepoint_plant::constants::ARCSEC_RAD;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// A trial's metrics (RMS over ticks; "measured" = t ≥ warmup_s).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -44,6 +46,10 @@ pub struct TrialRecord {
     pub seed: u64,
     /// Telescope per-axis 1σ of the level, arcsec.
     pub sensing_per_axis_arcsec: Option<f64>,
+    /// Every scenario key the level's sweep set, with its value (the axes'
+    /// keys and their linked keys; absent without a sweep).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub sweep: BTreeMap<String, f64>,
     /// What the trial ran with.
     pub dispersed: Option<Dispersed>,
     /// Its metrics (null if it did not run).
@@ -100,6 +106,22 @@ impl TrialMetrics {
 }
 
 impl TrialRecord {
+    /// The record of trial `index` of level `level` before it runs: failed,
+    /// without a reason yet, with the level's sensing and sweep values.
+    pub fn pending(index: u64, level: usize, info: &LevelInfo) -> Self {
+        Self {
+            index,
+            level,
+            seed: 0,
+            sensing_per_axis_arcsec: info.sensing_per_axis_arcsec,
+            sweep: info.set_values().map(|(k, v)| (k.to_string(), v)).collect(),
+            dispersed: None,
+            metrics: None,
+            status: "failed".into(),
+            reason: None,
+        }
+    }
+
     /// Whether the trial failed.
     pub fn failed(&self) -> bool {
         self.status != "ok"

@@ -95,17 +95,7 @@ fn run_trial(
     record: Option<&Path>,
 ) -> TrialRun {
     let level = plan.level_of(index);
-    let info = &plan.levels[level].info;
-    let mut rec = TrialRecord {
-        index,
-        level,
-        seed: 0,
-        sensing_per_axis_arcsec: info.sensing_per_axis_arcsec,
-        dispersed: None,
-        metrics: None,
-        status: "failed".into(),
-        reason: None,
-    };
+    let mut rec = TrialRecord::pending(index, level, &plan.levels[level].info);
     let failed = |mut rec: TrialRecord, reason: String| {
         rec.reason = Some(reason);
         TrialRun { rec, ticks: 0, written: vec![], interrupted: false }

@@ -92,7 +92,7 @@ fn sweep_key_name(i: usize, j: usize) -> String {
     }
 }
 
-/// The first sweep key (its campaign-file name, the key, toml's message)
+/// The first sweep key (its campaign-file name, `key = value`, toml's message)
 /// that the scenario refuses when it alone is set on `base` at its level
 /// value `values` — an unknown key or one of another type.
 fn refused_sweep_key(file: &CampaignFile, base: &toml::Value, values: &[(String, f64)]) -> Option<(String, String, String)> {
@@ -101,7 +101,7 @@ fn refused_sweep_key(file: &CampaignFile, base: &toml::Value, values: &[(String,
             let mut v = base.clone();
             set_dotted(&mut v, key, value).ok()?;
             let refused = toml::Value::try_into::<Scenario>(v).err()?;
-            Some((sweep_key_name(i, j), key.to_string(), refused.message().to_string()))
+            Some((sweep_key_name(i, j), format!("{key} = {value}"), refused.message().to_string()))
         })
     })
 }

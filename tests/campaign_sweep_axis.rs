@@ -140,7 +140,10 @@ fn a_sensing_sweep_keeps_the_pointing_vs_sensing_figure() {
     let s = summary_without_throughput(&out);
     for (l, per_axis) in s["levels"].as_array().unwrap().iter().zip([0.5, 0.05]) {
         assert_eq!(l["sensing_per_axis_arcsec"].as_f64(), Some(per_axis));
-        assert_eq!((l["sweep"]["key"].as_str(), l["sweep"]["value"].as_f64()), (Some("telescope.noise.sigma_arcsec"), Some(per_axis)));
+        assert_eq!(
+            (l["sweep"]["key"].as_str(), l["sweep"]["value"].as_f64()),
+            (Some("telescope.noise.sigma_arcsec"), Some(per_axis))
+        );
     }
     assert_eq!(records(&out)[1]["sweep"]["telescope.noise.sigma_arcsec"].as_f64(), Some(0.05));
 }
@@ -167,7 +170,10 @@ fn linked_keys_are_validated_naming_the_key() {
         let o = run_campaign(&file, &tmp.path().join("o"), &[]);
         assert_eq!(o.status.code(), Some(2), "accepted or crashed on:\n{sweep}\n{}", text(&o));
         let t = text(&o);
-        assert!(t.contains(key) && t.contains(needle) && t.contains("linked.toml"), "expected {key:?}, {needle:?} and the file in: {t}");
+        assert!(
+            t.contains(key) && t.contains(needle) && t.contains("linked.toml"),
+            "expected {key:?}, {needle:?} and the file in: {t}"
+        );
         assert!(!t.contains("panicked"), "{t}");
     }
 }
@@ -185,7 +191,10 @@ fn the_wheel_imbalance_campaign_sweeps_both_imbalances_a_decade_each_way() {
     let u_s = axis.resolved();
     assert!(u_s.len() >= 7, "{} levels", u_s.len());
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
-    assert!(close(u_s[0], rw.static_imbalance_kg_m / 10.0) && close(u_s[u_s.len() - 1], rw.static_imbalance_kg_m * 10.0), "{u_s:?}");
+    assert!(
+        close(u_s[0], rw.static_imbalance_kg_m / 10.0) && close(u_s[u_s.len() - 1], rw.static_imbalance_kg_m * 10.0),
+        "{u_s:?}"
+    );
     assert!(u_s.iter().any(|u| close(*u, rw.static_imbalance_kg_m)), "the RW400 default is not a level: {u_s:?}");
     assert!(u_s.windows(2).all(|w| close(w[1] / w[0], u_s[1] / u_s[0])), "not geometric: {u_s:?}");
     assert_eq!(axis.also.len(), 1);

@@ -317,7 +317,11 @@ impl CampaignFile {
                     return Err(ConfigError::new(at, format!("\"{k}\""), "a dotted scenario key"));
                 }
                 if let Some((first, _)) = seen.iter().find(|(_, s)| *s == k) {
-                    return Err(ConfigError::new(at, format!("\"{k}\""), format!("a key no other sweep key sets (`{first}` sets it)")));
+                    return Err(ConfigError::new(
+                        at,
+                        format!("\"{k}\""),
+                        format!("a key no other sweep key sets (`{first}` sets it)"),
+                    ));
                 }
                 seen.push((at, k));
             }

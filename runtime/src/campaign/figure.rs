@@ -82,6 +82,24 @@ pub fn swept_label(key: &str, log: bool) -> String {
     format!("{key}{unit}{}", if log { " (log scale)" } else { "" })
 }
 
+/// Levels that share the values of every axis but the first: those
+/// values, and the indices of the levels.
+pub type Group = (Vec<(String, f64)>, Vec<usize>);
+
+/// The levels grouped by the values of the other axes, in first-seen
+/// order (one group when there is one axis).
+pub fn by_other_axes(levels: &[LevelInfo]) -> Vec<Group> {
+    let mut groups: Vec<Group> = Vec::new();
+    for (i, info) in levels.iter().enumerate() {
+        let rest = info.values.get(1..).unwrap_or_default().to_vec();
+        match groups.iter_mut().find(|(r, _)| *r == rest) {
+            Some((_, members)) => members.push(i),
+            None => groups.push((rest, vec![i])),
+        }
+    }
+    groups
+}
+
 type Pick<'a> = &'a dyn Fn(&LevelSummary) -> Option<f64>;
 
 /// The band series (mean, ±3σ, min, max) over `x` of the levels `of`.
@@ -108,7 +126,8 @@ pub fn write_summary_svg(s: &CampaignSummary, levels: &[LevelInfo], out: &Output
     let (key, log) = match x_axis(levels) {
         XAxis::Sensing => {
             let mut series = band(s, &all, &|l| l.sensing_total_arcsec);
-            let diagonal: Vec<(f64, f64)> = s.levels.iter().filter_map(|l| Some((l.sensing_total_arcsec?, l.sensing_total_arcsec?))).collect();
+            let diagonal: Vec<(f64, f64)> =
+                s.levels.iter().filter_map(|l| Some((l.sensing_total_arcsec?, l.sensing_total_arcsec?))).collect();
             series.push(Series { name: "pointing = sensing".into(), points: diagonal, color: PALETTE[5], dashed: false });
             let chart = LogLogChart {
                 title: format!("{}: RMS pointing vs sensing error ({counts})", s.campaign),
@@ -123,15 +142,7 @@ pub fn write_summary_svg(s: &CampaignSummary, levels: &[LevelInfo], out: &Output
         XAxis::Swept { key, log } => (key, log),
     };
     let x = |l: &LevelSummary| l.sweep.as_ref().map(|p| p.value);
-    // Levels grouped by the other axes' values (one group without them).
-    let mut groups: Vec<(Vec<(String, f64)>, Vec<usize>)> = Vec::new();
-    for (i, info) in levels.iter().enumerate().take(s.levels.len()) {
-        let rest = info.values.get(1..).unwrap_or_default().to_vec();
-        match groups.iter_mut().find(|(r, _)| *r == rest) {
-            Some((_, members)) => members.push(i),
-            None => groups.push((rest, vec![i])),
-        }
-    }
+    let groups = by_other_axes(&levels[..s.levels.len().min(levels.len())]);
     let series = if groups.len() <= 1 {
         band(s, &all, &x)
     } else {
@@ -198,13 +209,38 @@ fn draw_linear_x<DB: DrawingBackend>(
         };
         anno.label(s.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
     Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_second_axis_groups_the_levels_and_a_constant_sensing_error_picks_the_swept_axis() {
+        // Two axes, first outermost: levels (a, b) = (1,10) (1,20) (2,10) (2,20).
+        let info = |a: f64, b: f64| LevelInfo {
+            values: vec![("x.a_s".into(), a), ("x.b_s".into(), b)],
+            linked: vec![],
+            sensing_per_axis_arcsec: Some(0.5),
+        };
+        let levels = [info(1.0, 10.0), info(1.0, 20.0), info(2.0, 10.0), info(2.0, 20.0)];
+        let g = by_other_axes(&levels);
+        assert_eq!(g.len(), 2);
+        assert_eq!(g[0], (vec![("x.b_s".to_string(), 10.0)], vec![0, 2]));
+        assert_eq!(g[1], (vec![("x.b_s".to_string(), 20.0)], vec![1, 3]));
+        assert_eq!(x_axis(&levels), XAxis::Swept { key: "x.a_s".into(), log: false });
+        let mut varied = levels.clone();
+        varied[3].sensing_per_axis_arcsec = Some(0.05);
+        assert_eq!(x_axis(&varied), XAxis::Sensing);
+        assert_eq!(x_axis(&[]), XAxis::Sensing);
+    }
 
     #[test]
     fn units_come_from_the_reference_then_the_suffix() {

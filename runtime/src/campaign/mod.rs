@@ -36,8 +36,8 @@ mod summary;
 mod trial;
 
 pub use config::{
-    CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, OrbitDispersionConfig,
-    LinkedKey, SpacecraftDispersionConfig, SpectrumConfig, SweepAxis,
+    CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, LinkedKey, OrbitDispersionConfig,
+    SpacecraftDispersionConfig, SpectrumConfig, SweepAxis,
 };
 pub use direct::run_direct;
 pub use dotted::{set_dotted, DottedKeyError};

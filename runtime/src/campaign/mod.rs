@@ -1,7 +1,9 @@
 //! Closed-loop SIL campaigns (`finepoint campaign`): a base scenario, the
 //! dispersions of the *true* spacecraft and world (orbit and epoch, inertia
 //! and centre of mass, initial error), flight-model mismatch knobs and sweep
-//! axes over any numeric scenario key. Trial `i`'s seed and draws derive from
+//! axes over any numeric scenario key (an axis may set linked keys from its
+//! value, [`LinkedKey`]; summary.svg plots against the swept value when the
+//! sweep leaves the sensing error unchanged). Trial `i`'s seed and draws derive from
 //! the campaign seed and `i` alone, so any trial reruns by itself; `--shard
 //! i/n` runs trials with index mod n = i, and [`merge`] recombines shards
 //! into exactly the unsharded result.

@@ -1,7 +1,9 @@
 //! Closed-loop SIL campaigns (`finepoint campaign`): a base scenario, the
 //! dispersions of the *true* spacecraft and world (orbit and epoch, inertia
 //! and centre of mass, initial error), flight-model mismatch knobs and sweep
-//! axes over any numeric scenario key. Trial `i`'s seed and draws derive from
+//! axes over any numeric scenario key (an axis may set linked keys from its
+//! value, [`LinkedKey`]; summary.svg plots against the swept value when the
+//! sweep leaves the sensing error unchanged). Trial `i`'s seed and draws derive from
 //! the campaign seed and `i` alone, so any trial reruns by itself; `--shard
 //! i/n` runs trials with index mod n = i, and [`merge`] recombines shards
 //! into exactly the unsharded result.
@@ -25,6 +27,7 @@ mod config;
 mod direct;
 mod dotted;
 mod draw;
+mod figure;
 mod kind;
 mod merge;
 mod plan;
@@ -35,7 +38,7 @@ mod summary;
 mod trial;
 
 pub use config::{
-    CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, OrbitDispersionConfig,
+    CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, LinkedKey, OrbitDispersionConfig,
     SpacecraftDispersionConfig, SpectrumConfig, SweepAxis,
 };
 pub use direct::run_direct;
@@ -45,7 +48,7 @@ pub use merge::{collect_shards, merge, MergeError, Shards};
 pub use plan::{Level, LevelInfo, Plan};
 pub use pool::{run_pool, PoolRun, TrialOutcome};
 pub use report::{parse_lines, write_outputs, Manifest, SpectrumManifest, Work};
-pub use summary::{summarise, CampaignSummary, CsvRow, LevelSummary, LineMetrics, Stats, Throughput, TrialLine};
+pub use summary::{summarise, CampaignSummary, CsvRow, LevelSummary, LineMetrics, Stats, SweepPoint, Throughput, TrialLine};
 pub use trial::{TrialMetrics, TrialRecord};
 
 use finepoint_plant::validate::ConfigError;

@@ -19,9 +19,9 @@ fn the_previous_command_acts_for_exactly_the_delay() {
     let (t, d) = (1.0, 0.3);
     let (u0, u1) = (1e-3, -4e-4);
     let mut plant = PlantSim::new(&scn).unwrap();
-    plant.advance(&Vector3::new(u0, 0.0, 0.0), 0); // u₀ held over the first period
+    plant.advance(&Vector3::new(u0, 0.0, 0.0).into(), 0); // u₀ held over the first period
     let (_, before) = plant.sample();
-    let (_, interval) = plant.advance(&Vector3::new(u1, 0.0, 0.0), 30);
+    let (_, interval) = plant.advance(&Vector3::new(u1, 0.0, 0.0).into(), 30);
     assert_eq!(interval.switch_steps, 30);
     let (s, after) = plant.sample();
     let expected = (u0 * d + u1 * (t - d)) / j_xx;

@@ -28,7 +28,7 @@ fn telescope_sample_is_the_exposure_mean() {
     let (_, mut before) = plant.sample();
     let (mut checked, mut sum_sq_ticks, mut sum_sq_steps) = (0, 0.0, 0.0);
     for _ in 0..30 {
-        let (_, interval) = plant.advance(&Vector3::zeros(), 0);
+        let (_, interval) = plant.advance(&Vector3::zeros().into(), 0);
         sum_sq_steps += interval.los_err_sq_mean_rad2;
         let (s, now) = plant.sample();
         let (y0, y1) = (yaw(&before.q_bn), yaw(&now.q_bn));

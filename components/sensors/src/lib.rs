@@ -1,6 +1,6 @@
 //! finepoint-sensors: what the spacecraft can know about its attitude —
 //! a gyro (Farrenkopf model), a star tracker, the telescope's guide-star
-//! sensor — and the sensing budget that sets the telescope's noise from
+//! sensor, a magnetometer and the wheel tachometers — and the sensing budget that sets the telescope's noise from
 //! photon and detector statistics (single guide star, or all the starlight
 //! in the field).
 //!
@@ -20,6 +20,8 @@
 pub mod budget;
 pub mod grasp;
 pub mod gyro;
+pub mod magnetometer;
 pub mod noise;
 pub mod star_tracker;
+pub mod tachometer;
 pub mod telescope;

@@ -477,7 +477,9 @@ impl RunFiles {
     /// latency.{hgrm,svg} and summary.json; returns every path written.
     pub fn finish(self, o: &RunOutcome) -> Result<Vec<PathBuf>, CommandError> {
         let scn = &o.scenario;
-        let (csv, trace, los) = self.trajectory.finish()?;
+        let mut trajectory = self.trajectory;
+        let wheels = trajectory.wheels.take();
+        let (csv, trace, los) = trajectory.finish()?;
         let latency = &o.stats.latency;
         let p = &o.summary.pointing;
         let title = format!(
@@ -492,6 +494,10 @@ impl RunFiles {
             latency.write_svg(&self.out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
             self.out.write_json("summary.json", &o.summary)?,
         ];
+        if let Some(w) = wheels {
+            let title = format!("{}: reaction-wheel speeds, {} ticks", scn.name, o.summary.ticks);
+            written.push(w.plot(&title, scn.actuator.wheels.speed_limit_rpm, &self.out)?);
+        }
         if let Some(w) = self.log {
             let records = w.records();
             written.push(w.finish().map_err(|e| CommandError::Usage(format!("cannot finish the record log: {e}")))?);

@@ -7,11 +7,10 @@ use super::diff::{DiffSummary, Difference};
 use super::format::Applied;
 use super::reader::{Log, LoggedTick};
 use crate::nodes::Ticked;
-use crate::plant_sim::PlantSim;
+use crate::plant_sim::{ActuatorCommand, PlantSim};
 use crate::scenario::{parse_scenario, Scenario};
 use crate::scheduler::{receive_for, with_inproc_nodes, with_ipc_nodes, Ports, RunError, Transport};
 use finepoint_msgs::SensorSample;
-use nalgebra::Vector3;
 use std::path::Path;
 
 /// What a replay found.
@@ -51,7 +50,7 @@ fn replay_plant(scn: &Scenario, ticks: &[LoggedTick]) -> Result<DiffSummary, Rep
     for t in ticks {
         let (sample, _) = plant.sample();
         summary.add(t.tick, "sensors", &t.sample, &sample);
-        plant.advance(&Vector3::from(t.command.torque_b_nm), t.applied.switch_steps as usize);
+        plant.advance(&ActuatorCommand::from_command(&t.command), t.applied.switch_steps as usize);
     }
     Ok(summary)
 }

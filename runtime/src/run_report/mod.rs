@@ -9,6 +9,7 @@ mod span_trace;
 mod stats;
 mod summary;
 mod trajectory;
+mod wheel_stats;
 
 pub use digest::{digest_log, Digester};
 pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
@@ -19,4 +20,7 @@ pub use summary::{
     FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
     SensorsSummary, SolveTimes, TelescopeSummary,
 };
-pub use trajectory::{LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, MAX_LOS_POINTS, MAX_POINTING_POINTS};
+pub use trajectory::{
+    LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, WheelColumns, MAX_LOS_POINTS, MAX_POINTING_POINTS,
+};
+pub use wheel_stats::{WheelStats, WheelSummary, WheelTrace, MAX_WHEEL_POINTS};

@@ -173,7 +173,8 @@ pub struct RunStats {
     pub los_settled_uas: Histogram<u64>,
     /// Settling time against `[report] settle_threshold_arcsec`.
     pub settling: Settling,
-    /// Ticks whose applied torque reached the actuator limit on some axis.
+    /// Ticks whose applied torque reached the actuator limit on some axis
+    /// (reaction wheels: in which a wheel hit its torque or speed limit).
     pub saturated_ticks: u64,
     /// Σ over ticks of the mean squared LOS error over the tick's plant steps, rad².
     pub los_substep_sq_sum_rad2: f64,
@@ -193,6 +194,8 @@ pub struct RunStats {
     pub digest: Digester,
     /// Latency histograms and deadline accounting.
     pub latency: Latency,
+    /// Reaction wheels only: speeds, zero crossings, saturation, momentum.
+    pub wheels: Option<super::wheel_stats::WheelStats>,
 }
 
 impl RunStats {
@@ -222,6 +225,8 @@ impl RunStats {
             nees_attitude: FiniteMean::default(),
             digest: Digester::default(),
             latency,
+            wheels: (scn.actuator.kind == crate::scenario::ActuatorKind::ReactionWheels)
+                .then(super::wheel_stats::WheelStats::default),
         }
     }
 
@@ -238,8 +243,14 @@ impl RunStats {
             self.los_settled_uas.record((m.los_err_rad / ARCSEC_RAD * 1e6).round() as u64).ok();
         }
         self.settling.add(t_ns, m.los_err_rad);
-        let limit = self.actuator_limit_nm * (1.0 - 1e-9);
-        self.saturated_ticks += u64::from(r.applied_b_nm.iter().any(|u| u.abs() >= limit));
+        if let Some(w) = self.wheels.as_mut() {
+            // With wheels, the actuator's limits are the wheels'.
+            w.push(r);
+            self.saturated_ticks += u64::from(r.interval.wheel_saturated);
+        } else {
+            let limit = self.actuator_limit_nm * (1.0 - 1e-9);
+            self.saturated_ticks += u64::from(r.applied_b_nm.iter().any(|u| u.abs() >= limit));
+        }
         self.los_substep_sq_sum_rad2 += r.interval.los_err_sq_mean_rad2;
         self.max_abs_torque_nm = r.command.torque_b_nm.iter().fold(self.max_abs_torque_nm, |a, v| a.max(v.abs()));
         self.solve_ns.record(r.command.solve_ns.max(1)).ok();

@@ -122,7 +122,8 @@ pub struct RunSummary {
     /// arcsec; null when no tick is that late.
     pub rms_los_settled_arcsec: f64,
     /// RMS line-of-sight error over every internal plant step (motion
-    /// between ticks included), whole run, arcsec.
+    /// between ticks included: with reaction wheels, the imbalance and
+    /// torque-noise jitter the ticks do not see), whole run, arcsec.
     pub rms_los_substep_arcsec: f64,
     /// RMS 3-axis attitude error, whole run, arcsec.
     pub rms_attitude_3axis_arcsec: f64,
@@ -158,6 +159,9 @@ pub struct RunSummary {
     pub latency: std::collections::BTreeMap<String, super::Percentiles>,
     /// Deadline accounting.
     pub deadline: super::DeadlineSummary,
+    /// Reaction wheels only (absent with the ideal torquer).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wheels: Option<super::WheelSummary>,
 }
 
 /// The pointing over the settled window, and how the loop got there.
@@ -182,7 +186,8 @@ pub struct PointingSummary {
     /// First instant after which the LOS error stays below the threshold to
     /// the end, s; null when the last tick is still at or above it.
     pub settling_time_s: Option<f64>,
-    /// Ticks whose applied torque sat at the actuator limit on some axis.
+    /// Ticks whose applied torque sat at the actuator limit on some axis
+    /// (reaction wheels: a wheel hit its torque or speed limit).
     pub saturated_ticks: u64,
 }
 
@@ -314,6 +319,7 @@ impl RunSummary {
             realtime: Default::default(),
             latency: stats.latency.summary(),
             deadline: stats.latency.deadline.clone(),
+            wheels: stats.wheels.as_ref().map(|w| w.summary()),
         }
     }
 }

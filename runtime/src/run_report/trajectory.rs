@@ -1,7 +1,9 @@
-//! trajectory.csv (one row per tick) and pointing.svg.
+//! trajectory.csv (one row per tick, with wheel columns when the scenario
+//! has reaction wheels) and pointing.svg.
 
 use super::metrics::TickMetrics;
 use super::span_trace::{keep_first, keep_largest_y, SpanTrace};
+use super::wheel_stats::WheelTrace;
 use crate::output::{CsvStream, OutputDir, OutputError};
 use crate::plot::ScatterChart;
 use crate::scheduler::TickRecord;
@@ -122,6 +124,49 @@ impl TrajectoryRow {
     }
 }
 
+/// The reaction-wheel columns of trajectory.csv, after the others (only
+/// when the scenario has wheels).
+#[derive(Debug, Clone, Serialize)]
+pub struct WheelColumns {
+    /// True speed of wheel 0 relative to the body, rpm.
+    pub wheel_speed_0_rpm: f64,
+    /// … wheel 1.
+    pub wheel_speed_1_rpm: f64,
+    /// … wheel 2.
+    pub wheel_speed_2_rpm: f64,
+    /// … wheel 3 (empty for a 3-wheel set).
+    pub wheel_speed_3_rpm: Option<f64>,
+    /// Total relative wheel momentum Σ J_w Ω_j a_j, body x, N·m·s.
+    pub wheel_momentum_x_nms: f64,
+    /// … body y.
+    pub wheel_momentum_y_nms: f64,
+    /// … body z.
+    pub wheel_momentum_z_nms: f64,
+    /// The most loaded wheel's share of its capacity, max_j |Ω_j|/Ω_max.
+    pub wheel_momentum_fraction: f64,
+    /// 1 when a wheel hit its torque or speed limit in the interval after t_k.
+    pub wheel_saturated: u32,
+}
+
+impl WheelColumns {
+    /// The wheel columns of one tick.
+    pub fn new(r: &TickRecord) -> Self {
+        let rpm = |w: f64| w / finepoint_plant::wheels::RPM_TO_RAD_S;
+        let (w, h) = (&r.truth.wheel_speed_rad_s, &r.truth.wheel_momentum_b_nms);
+        Self {
+            wheel_speed_0_rpm: rpm(w[0]),
+            wheel_speed_1_rpm: rpm(w[1]),
+            wheel_speed_2_rpm: rpm(w[2]),
+            wheel_speed_3_rpm: (r.sample.wheel_count > 3).then(|| rpm(w[3])),
+            wheel_momentum_x_nms: h.x,
+            wheel_momentum_y_nms: h.y,
+            wheel_momentum_z_nms: h.z,
+            wheel_momentum_fraction: r.truth.wheel_momentum_fraction,
+            wheel_saturated: u32::from(r.interval.wheel_saturated),
+        }
+    }
+}
+
 /// The most points pointing.svg draws; a longer run is thinned to every
 /// 2^k-th tick, evenly in time.
 pub const MAX_POINTING_POINTS: usize = 20_000;
@@ -206,19 +251,27 @@ impl LosTrace {
     }
 }
 
-/// trajectory.csv written as the run goes, and the points of pointing.svg and los.svg.
+/// trajectory.csv written as the run goes, and the points of pointing.svg,
+/// los.svg and (with reaction wheels) wheels.svg.
 pub struct TrajectoryWriter {
     csv: CsvStream,
     /// The pointing plot's points.
     pub trace: PointingTrace,
     /// The LOS-against-time plot's points.
     pub los: LosTrace,
+    /// The wheel-speed plot's points (reaction wheels only; from the first tick).
+    pub wheels: Option<WheelTrace>,
 }
 
 impl TrajectoryWriter {
     /// Start trajectory.csv in `out`.
     pub fn create(out: &OutputDir) -> Result<Self, OutputError> {
-        Ok(Self { csv: out.stream_csv("trajectory.csv")?, trace: PointingTrace::default(), los: LosTrace::default() })
+        Ok(Self {
+            csv: out.stream_csv("trajectory.csv")?,
+            trace: PointingTrace::default(),
+            los: LosTrace::default(),
+            wheels: None,
+        })
     }
 
     /// Write one tick's row.
@@ -226,7 +279,12 @@ impl TrajectoryWriter {
         let row = TrajectoryRow::new(r, m);
         self.trace.push(row.los_yaw_arcsec, row.los_pitch_arcsec);
         self.los.push(row.t_s, row.los_err_arcsec);
-        self.csv.row(&row)
+        if r.sample.wheel_count == 0 {
+            return self.csv.row(&row);
+        }
+        let n = r.sample.wheel_count as usize;
+        self.wheels.get_or_insert_with(|| WheelTrace::new(n)).push(row.t_s, &r.truth.wheel_speed_rad_s);
+        self.csv.row(&(row, WheelColumns::new(r)))
     }
 
     /// Finish trajectory.csv (renamed into place); returns its path and the traces.

@@ -16,7 +16,9 @@ use finepoint_plant::validate::{in_range, positive, ConfigError};
 use finepoint_plant::wheels::WheelSetConfig;
 use finepoint_sensors::budget::SensingBudget;
 use finepoint_sensors::gyro::GyroConfig;
+use finepoint_sensors::magnetometer::MagnetometerConfig;
 use finepoint_sensors::star_tracker::StarTrackerConfig;
+use finepoint_sensors::tachometer::TachometerConfig;
 use finepoint_sensors::telescope::TelescopeConfig;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -70,6 +72,12 @@ pub struct Scenario {
     /// Telescope guide-star sensor.
     #[serde(default)]
     pub telescope: TelescopeConfig,
+    /// Magnetometer (sampled only with reaction wheels).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub magnetometer: MagnetometerConfig,
+    /// Wheel tachometers (reaction wheels only).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub tachometer: TachometerConfig,
     /// Sensing-budget constants (for telescope noise of kind "budget").
     #[serde(default)]
     pub sensing_budget: SensingBudget,
@@ -224,8 +232,8 @@ pub enum ActuatorKind {
     ReactionWheels,
 }
 
-fn is_default_wheels(w: &WheelSetConfig) -> bool {
-    *w == WheelSetConfig::default()
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
 }
 
 /// Actuator configuration.
@@ -239,7 +247,7 @@ pub struct ActuatorConfig {
     pub torque_limit_nm: f64,
     /// The reaction-wheel set (used when `kind = "reaction_wheels"`;
     /// defaults: the RW400 class of `finepoint_plant::wheels`).
-    #[serde(skip_serializing_if = "is_default_wheels")]
+    #[serde(skip_serializing_if = "is_default")]
     pub wheels: WheelSetConfig,
     /// Magnetorquers for momentum dumping (reaction wheels only; absent =
     /// none, the wheels' momentum is not managed).
@@ -256,6 +264,52 @@ impl Default for ActuatorConfig {
             magnetorquer: None,
         }
     }
+}
+
+impl ActuatorConfig {
+    /// With reaction wheels: every `actuator.wheels` key, the plant step
+    /// against the fastest wheel, and `actuator.magnetorquer`; with the
+    /// ideal torquer: no magnetorquer (it would dump momentum the ideal
+    /// torquer does not store).
+    pub fn validate(&self, clock: &ClockConfig) -> Result<(), ConfigError> {
+        match self.kind {
+            ActuatorKind::Ideal => {
+                if let Some(m) = &self.magnetorquer {
+                    return Err(ConfigError::new(
+                        "actuator.magnetorquer",
+                        format!("{:?}", m.dipole_limit_am2),
+                        "no [actuator.magnetorquer] with kind = \"ideal\" (magnetorquers dump reaction-wheel momentum: set actuator.kind = \"reaction_wheels\", or remove the section)",
+                    ));
+                }
+            }
+            ActuatorKind::ReactionWheels => {
+                self.wheels.validate().map_err(|e| e.under("actuator.wheels"))?;
+                // The phases do not matter to the step limit.
+                let max = self.wheels.build(&mut crate::seeds::trial_rng(0, 0))?.max_step_s();
+                if clock.plant_step_s > max {
+                    return Err(ConfigError::new(
+                        "clock.plant_step_s",
+                        clock.plant_step_s,
+                        format!(
+                            "a step ≤ {max:.3e} s with reaction wheels: at least {} steps per revolution of a wheel at actuator.wheels.speed_limit_rpm = {} (a step that also divides clock.period_s, e.g. {})",
+                            finepoint_plant::wheels::MIN_STEPS_PER_REVOLUTION,
+                            self.wheels.speed_limit_rpm,
+                            suggested_step_s(clock.period_s, max)
+                        ),
+                    ));
+                }
+                if let Some(m) = &self.magnetorquer {
+                    m.build().map_err(|e| e.under("actuator.magnetorquer"))?;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The largest step ≤ `max_s` that divides `period_s` into a whole number of steps.
+fn suggested_step_s(period_s: f64, max_s: f64) -> f64 {
+    period_s / (period_s / max_s).ceil()
 }
 
 /// An orbit-elements error (SI keys) named by the key the file has.
@@ -322,6 +376,9 @@ impl Scenario {
         self.spacecraft.validate().map_err(|e| e.under("spacecraft"))?;
         self.true_spacecraft.validate(self.spacecraft.size_m).map_err(|e| e.under("true_spacecraft"))?;
         positive("actuator.torque_limit_nm", self.actuator.torque_limit_nm)?;
+        self.actuator.validate(c)?;
+        self.magnetometer.validate().map_err(|e| e.under("magnetometer"))?;
+        self.tachometer.validate().map_err(|e| e.under("tachometer"))?;
         self.gyro.validate().map_err(|e| e.under("gyro"))?;
         self.star_tracker.validate().map_err(|e| e.under("star_tracker"))?;
         self.telescope.validate().map_err(|e| e.under("telescope"))?;

@@ -16,7 +16,7 @@ mod report;
 mod timing;
 mod true_spacecraft;
 
-pub use config::{ClockConfig, InitialConfig, OrbitConfig, Scenario, TargetConfig};
+pub use config::{ActuatorConfig, ActuatorKind, ClockConfig, InitialConfig, OrbitConfig, Scenario, TargetConfig};
 pub use flight_model::{streams as flight_model_streams, FlightModel, FlightModelConfig, SensorMountings};
 pub use load::{load_scenario, load_scenario_with, parse_scenario, parse_scenario_with, resolve_table, ScenarioError};
 pub use locate::KeyMap;

@@ -78,6 +78,22 @@ pub const KEYS: &[KeyDoc] = &[
     opt("true_spacecraft.inertia_kg_m2", "kg·m²", "true inertia the plant simulates, row by row (absent: [spacecraft]'s)", "[[0.05, 0.0, 0.0], [0.0, 0.08, 0.0], [0.0, 0.0, 0.1]]"),
     opt("true_spacecraft.cg_offset_m", "m", "true centre of mass (absent: [spacecraft] cg_offset_m)", "[0.01, 0.0, 0.0]"),
     k("actuator.torque_limit_nm", "N·m", "per-axis torque the actuator can apply (the plant clips to it); the controller's limit is flight_model.torque_limit_nm, which defaults to this"),
+    k("actuator.kind", "", "\"ideal\" (a body torquer, the study's choice) or \"reaction_wheels\" ([actuator.wheels], optionally [actuator.magnetorquer]; needs clock.plant_step_s that resolves the fastest wheel)"),
+    opt("actuator.wheels.layout", "", "reaction wheels: \"orthogonal\" (3 wheels on body x, y, z) or \"pyramid\" (4 wheels about body +z) (absent: orthogonal)", "\"pyramid\""),
+    opt("actuator.wheels.cant_deg", "°", "pyramid: angle of each spin axis from body +z (absent: 54.7356, equal capacity per axis)", "54.7356"),
+    opt("actuator.wheels.inertia_kg_m2", "kg·m²", "rotor inertia about its spin axis (absent: 9.549e-5, RW400 50 mN·m·s at 5000 rpm)", "9.549e-5"),
+    opt("actuator.wheels.torque_limit_nm", "N·m", "motor torque limit per wheel (absent: 8e-3, RW400)", "0.008"),
+    opt("actuator.wheels.speed_limit_rpm", "rpm", "speed limit relative to the body (absent: 5000, RW400); sets the largest plant step, 60/(10·rpm) s", "4000.0"),
+    opt("actuator.wheels.viscous_nm_s_rad", "N·m·s/rad", "viscous bearing friction c_v (absent: 1e-7)", "1e-7"),
+    opt("actuator.wheels.coulomb_nm", "N·m", "Coulomb bearing friction τ_c (absent: 2e-5)", "2e-5"),
+    opt("actuator.wheels.coulomb_smoothing_rad_s", "rad/s", "speed of the Coulomb smoothing τ_c·tanh(Ω/Ω_s) (absent: 1)", "1.0"),
+    opt("actuator.wheels.torque_lsb_nm", "N·m", "torque-command quantum, 0 none (absent: 2.441e-7, 16 bits over ±8 mN·m)", "2.441e-7"),
+    opt("actuator.wheels.torque_noise_nm_rt_hz", "N·m/√Hz", "white motor-torque noise density, 0 none (absent: 1e-6)", "1e-6"),
+    opt("actuator.wheels.static_imbalance_kg_m", "kg·m", "static imbalance U_s: force U_s·Ω² rotating with the wheel (absent: 5e-7, ISO 1940 G2.5)", "5e-7"),
+    opt("actuator.wheels.dynamic_imbalance_kg_m2", "kg·m²", "dynamic imbalance U_d: torque U_d·Ω² rotating with the wheel (absent: 5e-9)", "5e-9"),
+    opt("actuator.wheels.positions_m", "m", "wheel centres relative to the centre of mass, body frame, one per wheel (absent: 5 cm along each spin axis from 8 cm behind the centre of mass)", "[[-0.05, 0.0, 0.0], [-0.08, 0.05, 0.0], [-0.11, 0.0, 0.0], [-0.08, -0.05, 0.0]]"),
+    opt("actuator.wheels.initial_speed_rpm", "rpm", "initial speeds relative to the body, one per wheel (absent: 0; keep them away from zero to avoid zero crossings)", "[1000.0, -1000.0, 1000.0, -1000.0]"),
+    opt("actuator.magnetorquer.dipole_limit_am2", "A·m²", "reaction wheels only: magnetorquers along body x, y, z dump wheel momentum, per-axis dipole limit (absent section: no magnetorquers; [actuator.magnetorquer] alone: 0.4 each, GomSpace NanoTorque GST-600)", "[0.4, 0.4, 0.4]"),
     k("gyro.preset", "", "gyro grade: \"navigation\" or \"mems\" (sets the three values below unless given)"),
     opt("gyro.arw_deg_per_rthr", "°/√h", "angle random walk σ_v (absent: the preset's, 0.0035 navigation / 0.15 mems)", "0.0035"),
     opt("gyro.rrw_rad_per_s1p5", "rad/s^1.5", "rate random walk σ_u (absent: the preset's)", "3.16e-10"),
@@ -92,6 +108,9 @@ pub const KEYS: &[KeyDoc] = &[
     KeyDoc { key: "telescope.noise.mag_v", unit: "mag", doc: "kind = \"budget\": guide-star V magnitude", presence: Presence::Variant(BUDGET_NOISE) },
     k("telescope.outlier_probability", "", "probability that a sample is an outlier"),
     k("telescope.outlier_arcsec", "″", "displacement of an outlier"),
+    opt("magnetometer.noise_t", "T", "reaction wheels: magnetometer 1σ white noise per axis (absent: 15e-9, PNI RM3100 at cycle count 200)", "2e-8"),
+    opt("magnetometer.bias_t", "T", "magnetometer constant bias per body axis (absent: 0)", "[1e-7, 0.0, -1e-7]"),
+    opt("tachometer.lsb_rpm", "rpm", "reaction wheels: tachometer resolution, each speed rounded to it (absent: 0, exact)", "0.1"),
     k("sensing_budget.wavelength_nm", "nm", "central wavelength λ (nanometres)"),
     k("sensing_budget.bandwidth_angstrom", "Å", "passband"),
     k("sensing_budget.zero_point_ph_s_cm2_a", "photons/(s·cm²·Å)", "Johnson V zero-magnitude photon flux"),
@@ -161,6 +180,8 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("gyro", "finepoint_sensors::gyro::GyroConfig"),
     ("star_tracker", "finepoint_sensors::star_tracker::StarTrackerConfig"),
     ("telescope", "finepoint_sensors::telescope::TelescopeConfig"),
+    ("magnetometer", "finepoint_sensors::magnetometer::MagnetometerConfig"),
+    ("tachometer", "finepoint_sensors::tachometer::TachometerConfig"),
     ("sensing_budget", "finepoint_sensors::budget::SensingBudget"),
     ("estimator", "finepoint_estimator::MekfConfig"),
     ("controller", "finepoint_controller::ControllerConfig"),
@@ -232,7 +253,7 @@ pub fn annotated_toml(scn: &Scenario, heading: &str) -> String {
             (Some(_), _) if inner.is_some() => out.push_str(&format!("# {label}{unit}: {}\n", d.doc)),
             (Some(v), Presence::Required(_)) => out.push_str(&format!("# {}{unit} (required)\n{name} = {v}\n", d.doc)),
             (Some(v), _) => out.push_str(&format!("# {}{unit}\n{name} = {v}\n", d.doc)),
-            (None, Presence::Optional(ex)) => out.push_str(&format!("# {}{unit} (optional)\n# {name} = {ex}\n", d.doc)),
+            (None, Presence::Optional(ex)) => out.push_str(&format!("# {}{unit} (optional)\n# {label} = {ex}\n", d.doc)),
             (None, Presence::Variant(table)) => out.push_str(&format!("# {label}{unit}: {} (e.g. {name} = {table})\n", d.doc)),
             (None, _) => out.push_str(&format!("# {label}{unit}: {} (not set)\n", d.doc)),
         }
@@ -283,7 +304,13 @@ mod tests {
         // the other variant of each tagged table.
         let mut all = keys_of(&default_scenario());
         let base = toml::to_string(&default_scenario()).unwrap();
-        let mut optional = Vec::new();
+        // The wheels' optional keys need the wheels they configure (a
+        // magnetorquer is refused with the ideal torquer) and a plant step
+        // that resolves them.
+        let mut optional: Vec<Override> = ["actuator.kind=\"reaction_wheels\"", "clock.plant_step_s=0.001"]
+            .iter()
+            .map(|o| Override::parse(o).unwrap())
+            .collect();
         for d in KEYS {
             match d.presence {
                 Presence::Optional(ex) => optional.push(Override::parse(&format!("{}={ex}", d.key)).unwrap()),

@@ -4,7 +4,7 @@ use super::numeric::FiniteCheck;
 use super::receive::{receive_for, Watch};
 use super::{sleep_until_mono_ns, RunError};
 use crate::nodes::Ticked;
-use crate::plant_sim::{Interval, PlantSim, Truth};
+use crate::plant_sim::{ActuatorCommand, Interval, PlantSim, Truth};
 use crate::scenario::{ApplyCommand, Scenario};
 use crate::transport::{monotonic_ns, Publisher, Subscriber};
 use finepoint_msgs::{status, Command, Estimate, SensorSample};
@@ -261,7 +261,7 @@ fn drive_ticks(
     let (period_wall_ns, budget_ns) = (mode.wall_period_ns(scn), mode.deadline_budget_ns(scn));
     let t0 = monotonic_ns().saturating_add(period_wall_ns.saturating_mul(2));
     let delay_steps = scn.timing.delay_steps(&scn.clock);
-    let mut held = Vector3::zeros();
+    let mut held = ActuatorCommand::default();
     let mut misses = Misses::default();
     let mut late = Vec::new();
     let mut finite = FiniteCheck::default();
@@ -291,12 +291,14 @@ fn drive_ticks(
             Some(c) => {
                 finite.check(&c, "command", k)?;
                 timing.command_received_mono_ns = monotonic_ns();
-                held = Vector3::from(c.torque_b_nm);
+                held = ActuatorCommand::from_command(&c);
                 c
             }
             None => {
                 timing.missed = true;
-                Command { tick: k, t_ns: sample.t_ns, torque_b_nm: held.into(), status: status::HELD, ..Default::default() }
+                let mut c = Command { tick: k, t_ns: sample.t_ns, status: status::HELD, ..Default::default() };
+                held.fill(&mut c);
+                c
             }
         };
         // The estimate for k was published before the controller could answer.

@@ -11,8 +11,21 @@
 //! (trapezoidal over the plant's internal steps), in the telescope's true,
 //! possibly misaligned frame; the star tracker measures through its own true
 //! mounting.
+//!
+//! With `[actuator] kind = "reaction_wheels"` the body is a
+//! [`finepoint_plant::wheels::WheeledBody`] built from the true wheel set
+//! ([`wheels`]): the held command's wheel torques and magnetorquer dipole act
+//! instead of the body torque (same hold and switch), the magnetorquers'
+//! m × B in the tilted-dipole field joins the external torque, and the
+//! sample carries the tachometers, a magnetometer reading and the wheel
+//! count. The ideal torquer's path is unchanged, bit for bit.
 
-use crate::scenario::Scenario;
+mod command;
+mod wheels;
+
+pub use command::ActuatorCommand;
+
+use crate::scenario::{ActuatorKind, Scenario};
 use crate::seeds::trial_rng;
 use finepoint_msgs::SensorSample;
 use finepoint_plant::actuator::TorqueActuator;
@@ -40,6 +53,12 @@ pub mod streams {
     pub const TELESCOPE: u64 = 3;
     /// Telescope outliers (streams 4–6 are the flight model's mismatch draws).
     pub const TELESCOPE_OUTLIERS: u64 = 7;
+    /// Reaction-wheel imbalance phases (drawn once at the start).
+    pub const WHEEL_PHASES: u64 = 8;
+    /// Reaction-wheel motor-torque noise.
+    pub const WHEEL_NOISE: u64 = 9;
+    /// Magnetometer noise.
+    pub const MAGNETOMETER: u64 = 10;
 }
 
 /// The true state at a sample instant.
@@ -55,6 +74,12 @@ pub struct Truth {
     pub disturbance_b_nm: Vector3<f64>,
     /// Whether this tick's telescope sample carries an injected outlier.
     pub telescope_outlier: bool,
+    /// True wheel speeds relative to the body, rad/s (0 without wheels).
+    pub wheel_speed_rad_s: [f64; 4],
+    /// Relative wheel momentum Σ J_w Ω_j a_j, body frame, N·m·s (0 without wheels).
+    pub wheel_momentum_b_nms: Vector3<f64>,
+    /// The most loaded wheel's share of its momentum capacity, max_j |Ω_j|/Ω_max.
+    pub wheel_momentum_fraction: f64,
 }
 
 /// What happened inside one control interval [t_k, t_k+1).
@@ -65,6 +90,8 @@ pub struct Interval {
     /// Mean of the squared true line-of-sight error over the interval's
     /// internal steps (evaluated at each step's end), rad².
     pub los_err_sq_mean_rad2: f64,
+    /// Reaction wheels: a wheel hit its torque or speed limit in a step of the interval.
+    pub wheel_saturated: bool,
 }
 
 /// The simulated spacecraft and its sensors.
@@ -84,8 +111,9 @@ pub struct PlantSim {
     steps_per_tick: usize,
     star_tracker_mount: UnitQuaternion<f64>,
     telescope_mount: UnitQuaternion<f64>,
-    held_command_b_nm: Vector3<f64>,
+    held: ActuatorCommand,
     held_applied_b_nm: Vector3<f64>,
+    wheels: Option<wheels::WheelPlant>,
     report: ActuatorReport,
     exposure_mean_t: Option<Vector3<f64>>,
 }
@@ -113,6 +141,11 @@ impl PlantSim {
         };
         let rate_hz = 1.0 / scn.clock.period_s;
         let mounts = scn.sensor_mountings();
+        let step_s = scn.clock.period_s / scn.clock.steps_per_tick() as f64;
+        let wheels = match scn.actuator.kind {
+            ActuatorKind::Ideal => None,
+            ActuatorKind::ReactionWheels => Some(wheels::WheelPlant::new(scn, sc.inertia_b_kg_m2, step_s)?),
+        };
         Ok(Self {
             body,
             actuator: TorqueActuator::new(scn.actuator.torque_limit_nm).map_err(|e| e.under("actuator"))?,
@@ -134,8 +167,9 @@ impl PlantSim {
             steps_per_tick: scn.clock.steps_per_tick(),
             star_tracker_mount: mounts.star_tracker_misalignment,
             telescope_mount: mounts.telescope_misalignment,
-            held_command_b_nm: Vector3::zeros(),
+            held: ActuatorCommand::default(),
             held_applied_b_nm: Vector3::zeros(),
+            wheels,
             report: ActuatorReport::default(),
             exposure_mean_t: None,
             sc,
@@ -180,14 +214,17 @@ impl PlantSim {
         let outlier = self.telescope.draw_outlier(&mut self.rng[3]);
         let s_t = self.exposure_mean_t.unwrap_or_else(|| self.star_in_telescope(&self.att.q_bn));
         let tel = self.telescope.sample_direction(&s_t, &mut self.rng[2], outlier);
-        let truth = Truth {
+        let mut truth = Truth {
             q_bn: self.att.q_bn,
             omega_b_rad_s: self.att.omega_b_rad_s,
             gyro_bias_rad_s: 0.5 * (bias_before + self.gyro.bias_rad_s()),
             disturbance_b_nm: self.disturbance(&self.att.q_bn),
             telescope_outlier: tel.outlier,
+            wheel_speed_rad_s: [0.0; 4],
+            wheel_momentum_b_nms: Vector3::zeros(),
+            wheel_momentum_fraction: 0.0,
         };
-        let msg = SensorSample {
+        let mut msg = SensorSample {
             tick: self.tick,
             t_ns: self.t_ns(),
             gyro_rad_s: gyro.into(),
@@ -200,38 +237,94 @@ impl PlantSim {
             command_switch_ns: self.report.switch_ns,
             ..SensorSample::default()
         };
+        if let Some(w) = self.wheels.as_mut() {
+            let b_b_t = w.field_b_t(&self.env, &self.att.q_bn);
+            w.sample_into(&mut msg, &b_b_t);
+            truth.wheel_speed_rad_s = w.speed_rad_s();
+            truth.wheel_momentum_b_nms = w.momentum_b_nms();
+            truth.wheel_momentum_fraction = w.momentum_fraction();
+        }
         (msg, truth)
     }
 
+    /// The true geomagnetic field at the spacecraft now, body frame, T
+    /// (reaction wheels only: the field the magnetometer reads).
+    pub fn field_b_t(&self) -> Option<Vector3<f64>> {
+        self.wheels.as_ref().map(|w| w.field_b_t(&self.env, &self.att.q_bn))
+    }
+
+    /// Total angular momentum of body plus rotors now, inertial frame,
+    /// N·m·s (reaction wheels only).
+    pub fn total_momentum_n(&self) -> Option<Vector3<f64>> {
+        self.wheels.as_ref().map(|w| w.total_momentum_n(&self.att))
+    }
+
+    /// The true attitude and body rate now.
+    pub fn attitude(&self) -> &AttitudeState {
+        &self.att
+    }
+
     /// Move to tick k+1: the previous command acts for `switch_steps` plant
-    /// steps after t_k (clamped to the period), then `command_b_nm`
-    /// (saturated by the actuator) for the rest of [t_k, t_k+1). Returns the
-    /// torque produced after the switch and what happened in the interval.
-    pub fn advance(&mut self, command_b_nm: &Vector3<f64>, switch_steps: usize) -> (Vector3<f64>, Interval) {
+    /// steps after t_k (clamped to the period), then `command` for the rest
+    /// of [t_k, t_k+1). Returns the body torque the actuator produced after
+    /// the switch and what happened in the interval: the ideal torquer's
+    /// saturated command; with reaction wheels, the mean over the steps
+    /// after the switch (over the whole interval if the switch falls at its
+    /// end) of the wheels' reaction torque plus the magnetorquers' m × B
+    /// ([`wheels::WheelStep`]).
+    pub fn advance(&mut self, command: &ActuatorCommand, switch_steps: usize) -> (Vector3<f64>, Interval) {
         let n = self.steps_per_tick;
         let switch_steps = switch_steps.min(n);
-        let applied = self.actuator.apply(command_b_nm);
         let h = self.period_s / n as f64;
         let mut exposure = 0.5 * self.star_in_telescope(&self.att.q_bn);
         let mut los_sq = 0.0;
-        for i in 0..n {
-            let u = if i < switch_steps { self.held_applied_b_nm } else { applied };
-            let tau = u + self.disturbance(&self.att.q_bn);
-            self.att = self.body.step(&self.att, &tau, h);
-            self.env.step();
-            let w = if i + 1 == n { 0.5 } else { 1.0 };
-            exposure += w * self.star_in_telescope(&self.att.q_bn);
-            los_sq += self.los_err_sq(&self.att.q_bn);
-        }
+        let mut wheel_saturated = false;
+        let applied = if let Some(mut w) = self.wheels.take() {
+            let (mut after, mut all) = (Vector3::zeros(), Vector3::zeros());
+            for i in 0..n {
+                let c = if i < switch_steps { self.held } else { *command };
+                let b_b_t = w.field_b_t(&self.env, &self.att.q_bn);
+                let dist = self.disturbance(&self.att.q_bn);
+                let step = w.step(&mut self.att, &c, &dist, &b_b_t);
+                wheel_saturated |= step.saturated;
+                all += step.actuator_b_nm;
+                if i >= switch_steps {
+                    after += step.actuator_b_nm;
+                }
+                self.env.step();
+                let wt = if i + 1 == n { 0.5 } else { 1.0 };
+                exposure += wt * self.star_in_telescope(&self.att.q_bn);
+                los_sq += self.los_err_sq(&self.att.q_bn);
+            }
+            self.wheels = Some(w);
+            if switch_steps < n {
+                after / (n - switch_steps) as f64
+            } else {
+                all / n as f64
+            }
+        } else {
+            let applied = self.actuator.apply(&command.torque_b_nm);
+            for i in 0..n {
+                let u = if i < switch_steps { self.held_applied_b_nm } else { applied };
+                let tau = u + self.disturbance(&self.att.q_bn);
+                self.att = self.body.step(&self.att, &tau, h);
+                self.env.step();
+                let w = if i + 1 == n { 0.5 } else { 1.0 };
+                exposure += w * self.star_in_telescope(&self.att.q_bn);
+                los_sq += self.los_err_sq(&self.att.q_bn);
+            }
+            self.held_applied_b_nm = applied;
+            applied
+        };
         self.exposure_mean_t = Some(exposure / n as f64);
         self.report = ActuatorReport {
-            previous_b_nm: self.held_command_b_nm,
-            current_b_nm: *command_b_nm,
+            previous_b_nm: self.held.torque_b_nm,
+            current_b_nm: command.torque_b_nm,
             switch_ns: (switch_steps as f64 * h * 1e9).round() as u64,
         };
-        self.held_command_b_nm = *command_b_nm;
-        self.held_applied_b_nm = applied;
+        self.held = *command;
         self.tick += 1;
-        (applied, Interval { switch_steps: switch_steps as u32, los_err_sq_mean_rad2: los_sq / n as f64 })
+        let interval = Interval { switch_steps: switch_steps as u32, los_err_sq_mean_rad2: los_sq / n as f64, wheel_saturated };
+        (applied, interval)
     }
 }

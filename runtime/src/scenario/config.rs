@@ -307,9 +307,19 @@ impl ActuatorConfig {
     }
 }
 
-/// The largest step ≤ `max_s` that divides `period_s` into a whole number of steps.
+/// A round step ≤ `max_s` (1, 2 or 5 × 10ⁿ s) that divides `period_s`, for
+/// the error message; the largest dividing step when none is round.
 fn suggested_step_s(period_s: f64, max_s: f64) -> f64 {
-    period_s / (period_s / max_s).ceil()
+    let divides = |h: f64| {
+        let n = period_s / h;
+        (n - n.round()).abs() <= 1e-9 * n
+    };
+    let top = max_s.log10().ceil() as i32;
+    (top - 6..=top)
+        .rev()
+        .flat_map(|e| [5.0, 2.0, 1.0].map(|m| m * 10f64.powi(e)))
+        .find(|h| *h <= max_s && divides(*h))
+        .unwrap_or(period_s / (period_s / max_s).ceil())
 }
 
 /// An orbit-elements error (SI keys) named by the key the file has.

@@ -1,7 +1,8 @@
 //! A warmed-up tick of each flight node allocates nothing on the heap — the
 //! estimator's MEKF step, the controller's LQR law and our side of the MPC
 //! tick — nor does a warmed-up tick of the scheduler or a record written to
-//! the log, counted by a global allocator over a thread-local window.
+//! the log (with the ideal torquer and with reaction wheels), counted by a
+//! global allocator over a thread-local window.
 //!
 //! The scheduler's tick over iceoryx2 makes exactly one allocation, and it
 //! is iceoryx2 0.10.0's: every `Publisher::loan_uninit` creates the loaned
@@ -168,6 +169,21 @@ fn warmed_up_scheduler_ticks_do_not_allocate() {
     assert_eq!(most.0, ICEORYX2_ALLOCS_PER_LOAN, "ipc: scheduler tick {} allocated {} times", most.1, most.0);
     assert_eq!(fewest.0, ICEORYX2_ALLOCS_PER_LOAN, "ipc: scheduler tick {} allocated {} times", fewest.1, fewest.0);
     assert!(prefix_files(&prefix).is_empty(), "left behind: {:?}", prefix_files(&prefix));
+}
+
+#[test]
+fn warmed_up_scheduler_ticks_with_reaction_wheels_do_not_allocate() {
+    // The wheel plant (WheeledBody steps, magnetorquer field, magnetometer,
+    // tachometers) adds nothing to the tick's heap use.
+    let mut scn = scenario("reaction-wheels", 0.0);
+    scn.clock.duration_s = 200.0 * scn.clock.period_s;
+    let (counted, _, (n, tick)) = scheduler_allocations(|on_tick| {
+        let outcome = run_inproc(&scn, Mode::Lockstep, None, on_tick).unwrap();
+        assert!(outcome.failure.is_none(), "{:?}", outcome.failure);
+        outcome.ticks
+    });
+    assert!(counted > 100);
+    assert_eq!(n, 0, "wheels, inproc: scheduler tick {tick} allocated {n} times");
 }
 
 #[test]

@@ -105,3 +105,21 @@ fn without_magnetorquers_a_dipole_command_does_nothing() {
     let ([_, _, dt0, _], _, _) = one_tick(&scn, &ActuatorCommand::default());
     assert_eq!(dt, dt0);
 }
+
+#[test]
+fn wheel_commands_are_held_and_switched_after_the_delay() {
+    // The previous wheel command acts for the first d plant steps of the
+    // interval, the new one for the rest: rotor 0's axial momentum gains
+    // τ₀ d h + τ₁ (T − d h), exactly (no friction).
+    let scn = scenario();
+    let h = scn.clock.plant_step_s;
+    let (tau0, tau1, d) = (3e-4, -1e-4, 300);
+    let mut plant = PlantSim::new(&scn).unwrap();
+    plant.advance(&ActuatorCommand { wheel_torque_nm: [tau0, 0.0, 0.0, 0.0], ..Default::default() }, 0);
+    let (_, _, _, a0) = momenta(&mut plant, &scn);
+    let (_, interval) = plant.advance(&ActuatorCommand { wheel_torque_nm: [tau1, 0.0, 0.0, 0.0], ..Default::default() }, d);
+    assert_eq!(interval.switch_steps, d as u32);
+    let (_, _, _, a1) = momenta(&mut plant, &scn);
+    let expected = tau0 * d as f64 * h + tau1 * (scn.clock.period_s - d as f64 * h);
+    assert!(((a1 - a0).x - expected).abs() < 1e-9 * tau0, "rotor 0 gained {:e}, expected {expected:e}", (a1 - a0).x);
+}

@@ -73,7 +73,12 @@ impl Channel {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct Applied {
-    /// Torque produced from the switch instant to t_k+1, N·m.
+    /// Torque produced from the switch instant to t_k+1, body frame, N·m:
+    /// the ideal torquer's saturated command; with reaction wheels the
+    /// mean, over the plant steps after the switch, of the body torque the
+    /// actuators produced (the wheels' reaction to motor plus bearing
+    /// friction torque, plus the magnetorquers' m × B). Replay does not
+    /// need it: it re-runs the plant from the recorded command.
     pub torque_b_nm: [f64; 3],
     /// Bit 0: the command missed its deadline; bit 1: no estimate arrived in time.
     pub flags: u32,

@@ -1,6 +1,7 @@
 //! The geomagnetic field as a tilted, Earth-fixed dipole rotating with the
 //! Earth ([`DipoleField`]), and magnetorquers that put a dipole m into it
-//! for a torque m × B ([`Magnetorquer`]). Not yet selectable in scenarios.
+//! for a torque m × B ([`Magnetorquer`]); scenarios with reaction wheels
+//! add them with `[actuator.magnetorquer]`.
 
 mod dipole;
 mod rotation;

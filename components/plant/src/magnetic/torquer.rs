@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// 0.40 A·m² on x/y; the smaller figure on all three axes here).
 pub const DEFAULT_DIPOLE_LIMIT_AM2: f64 = 0.4;
 
-/// What a scenario may say about the magnetorquers (TOML, once wired).
+/// What a scenario may say about the magnetorquers (TOML `[actuator.magnetorquer]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MagnetorquerConfig {

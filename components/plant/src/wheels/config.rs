@@ -1,5 +1,5 @@
-//! Typed reaction-wheel configuration (TOML `[actuator.wheels]` once the
-//! runtime wires it), with defaults from one real 6U wheel class.
+//! Typed reaction-wheel configuration (TOML `[actuator.wheels]`), with
+//! defaults from one real 6U wheel class.
 //!
 //! **Wheel class: AAC Clyde Space RW400, 50 mN·m·s variant** ("designed for
 //! 6 – 12U CubeSat platforms"; datasheet "RW400", release 15 November 2021,

@@ -2,8 +2,9 @@
 //! or 4 in a pyramid) with torque and speed limits, viscous and Coulomb
 //! friction, torque-command quantization, white torque noise and static and
 //! dynamic imbalance, and the body-plus-wheels dynamics that carry the
-//! wheel speeds as states. Not yet selectable in scenarios: the ideal
-//! torquer ([`crate::actuator`]) stays the default and is untouched.
+//! wheel speeds as states. Scenarios select it with `[actuator] kind =
+//! "reaction_wheels"` (finepoint_runtime's PlantSim); the ideal torquer
+//! ([`crate::actuator`]) stays the default and is untouched.
 //!
 //! ```
 //! use finepoint_plant::attitude::AttitudeState;

@@ -1,7 +1,9 @@
 //! The truth side of a run, owned by the scheduler: orbit, environment,
 //! attitude dynamics, actuator and sensors, stepped on the simulation clock.
-//! Each random stream (gyro, star tracker, telescope, telescope outliers)
-//! has its own generator derived from the scenario seed.
+//! Each random stream (gyro, star tracker, telescope, telescope outliers;
+//! with reaction wheels also the imbalance phases, the motor-torque noise
+//! and the magnetometer) has its own generator derived from the scenario
+//! seed ([`streams`]).
 //!
 //! The actuator holds each command (zero-order hold) and switches to the new
 //! one a configurable number of plant steps after t_k (the computational

@@ -43,10 +43,22 @@ fn estimate(scn: &Scenario, tick: u64, wheel_count: u32, speeds: [f64; 4], field
     }
 }
 
-fn body_torque(scn: &Scenario, cmd: &Command, field: [f64; 3]) -> Vector3<f64> {
-    let axes = scn.actuator.wheels.spin_axes_b();
-    let wheels: Vector3<f64> = -axes.iter().zip(cmd.wheel_torque_nm).map(|(a, t)| a * t).sum::<Vector3<f64>>();
-    wheels + Vector3::from(cmd.dipole_b_am2).cross(&Vector3::from(field))
+/// The net body torque of a command by the plant's laws: each rotor feels
+/// its motor torque plus its bearing friction at speed Ω_j and the body the
+/// opposite, −Σ a_j (τ_j + τ_f(Ω_j)); the dipole m × B̃; and the stored
+/// momentum's gyroscopic torque at the estimated rate, −ω̂ × J_w Σ Ω_j a_j.
+fn body_torque(scn: &Scenario, cmd: &Command, speeds: &[f64; 4], field: [f64; 3]) -> Vector3<f64> {
+    let w = &scn.actuator.wheels;
+    let axes = w.spin_axes_b();
+    let mut wheels = Vector3::zeros();
+    let mut h = Vector3::zeros();
+    for (j, a) in axes.iter().enumerate() {
+        let friction = -(w.viscous_nm_s_rad * speeds[j] + w.coulomb_nm * (speeds[j] / w.coulomb_smoothing_rad_s).tanh());
+        wheels -= a * (cmd.wheel_torque_nm[j] + friction);
+        h += a * (w.inertia_kg_m2 * speeds[j]);
+    }
+    let omega = Vector3::new(1e-6, -2e-6, 5e-7); // the scripted estimate's rate
+    wheels + Vector3::from(cmd.dipole_b_am2).cross(&Vector3::from(field)) - omega.cross(&h)
 }
 
 #[test]
@@ -64,17 +76,18 @@ fn wheel_torques_and_dipole_give_the_commanded_body_torque() {
             let cmd = node.handle(&estimate(&scn, tick, n as u32, speeds, field, 1));
             let want = Vector3::from(cmd.torque_b_nm);
             assert!(want.norm() > 1e-8, "{layout}: the law acts");
-            let got = body_torque(&scn, &cmd, field);
+            let got = body_torque(&scn, &cmd, &speeds, field);
             assert!((got - want).norm() < 1e-12 * want.norm(), "{layout} tick {tick}: {got} vs {want}");
             assert!(Vector3::from(cmd.dipole_b_am2).norm() > 0.0, "{layout}: the wheels hold momentum, so a dipole");
             assert!(cmd.wheel_torque_nm[..n].iter().all(|t| *t != 0.0));
             assert!(cmd.wheel_torque_nm[n..].iter().all(|t| *t == 0.0));
         }
         // No valid field: no dipole, the wheels alone give the torque.
-        let cmd = node.handle(&estimate(&scn, 40, n as u32, [100.0, -100.0, 100.0, -100.0], field, 0));
+        let speeds = [100.0, -100.0, 100.0, -100.0];
+        let cmd = node.handle(&estimate(&scn, 40, n as u32, speeds, field, 0));
         assert_eq!(cmd.dipole_b_am2, [0.0; 3]);
         let want = Vector3::from(cmd.torque_b_nm);
-        assert!((body_torque(&scn, &cmd, [0.0; 3]) - want).norm() < 1e-12 * want.norm());
+        assert!((body_torque(&scn, &cmd, &speeds, [0.0; 3]) - want).norm() < 1e-12 * want.norm());
     }
 }
 
@@ -83,10 +96,11 @@ fn without_magnetorquers_there_is_no_dipole() {
     let scn = wheeled("[actuator.wheels]\nlayout = \"pyramid\"\n");
     let mut node = ControllerNode::from_scenario(&scn).unwrap();
     let field = [1.8e-5, -2.2e-5, 2.9e-5];
-    let cmd = node.handle(&estimate(&scn, 3, 4, [300.0, -100.0, 200.0, -50.0], field, 1));
+    let speeds = [300.0, -100.0, 200.0, -50.0];
+    let cmd = node.handle(&estimate(&scn, 3, 4, speeds, field, 1));
     assert_eq!(cmd.dipole_b_am2, [0.0; 3]);
     let want = Vector3::from(cmd.torque_b_nm);
-    assert!((body_torque(&scn, &cmd, field) - want).norm() < 1e-12 * want.norm());
+    assert!((body_torque(&scn, &cmd, &speeds, field) - want).norm() < 1e-12 * want.norm());
 }
 
 #[test]
@@ -109,8 +123,10 @@ fn ideal_torquer_commands_stay_free_of_wheel_fields() {
 fn flight_model_torque_limit_defaults_to_the_wheel_box() {
     let scn = wheeled("[actuator.wheels]\nlayout = \"pyramid\"\n[actuator.magnetorquer]\n");
     let flight = scn.flight_model().unwrap();
-    // The box's closed form: 0.95 · 8 mN·m / (¾√3) − |0.4·(1,1,1)| · 70 µT.
-    let expected = 0.95 * 8e-3 / (0.75 * 3f64.sqrt()) - (3.0 * 0.16f64).sqrt() * 7e-5;
+    // The box's closed form: (0.95 · 8 mN·m − τ_f(5000 rpm)) / (¾√3) − |0.4·(1,1,1)| · 70 µT.
+    let om_max = 5000.0 * std::f64::consts::TAU / 60.0;
+    let tau_f = 1e-7 * om_max + 2e-5 * om_max.tanh();
+    let expected = (0.95 * 8e-3 - tau_f) / (0.75 * 3f64.sqrt()) - (3.0 * 0.16f64).sqrt() * 7e-5;
     assert!((flight.torque_limit_nm - expected).abs() < 1e-15, "{} vs {expected}", flight.torque_limit_nm);
     let w = WheelCommander::new(&scn.actuator.wheels, scn.actuator.magnetorquer.as_ref(), &scn.controller).unwrap();
     assert_eq!(flight.torque_limit_nm, w.torque_box_nm());
@@ -121,7 +137,8 @@ fn flight_model_torque_limit_defaults_to_the_wheel_box() {
     let far = scn.target.attitude() * UnitQuaternion::from_scaled_axis(Vector3::new(0.3, 0.0, 0.0));
     e.q_bn = [far.w, far.i, far.j, far.k];
     let cmd = node.handle(&e);
-    assert!((cmd.torque_b_nm[0].abs() - expected).abs() < 1e-6 * expected, "{:?}", cmd.torque_b_nm);
+    // (reported as the wheels give it: within the drive's LSB, 2.44e-7 N·m)
+    assert!((cmd.torque_b_nm[0].abs() - expected).abs() < 2.5e-7, "{:?}", cmd.torque_b_nm);
     // An explicit [flight_model] torque_limit_nm wins; the ideal torquer keeps the actuator's.
     let own = wheeled("[flight_model]\ntorque_limit_nm = 1e-3\n");
     assert_eq!(own.flight_model().unwrap().torque_limit_nm, 1e-3);

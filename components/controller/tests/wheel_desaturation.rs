@@ -79,10 +79,10 @@ fn no_dipole_without_a_valid_field_or_without_magnetorquers() {
     let speeds = [900.0, -300.0, 700.0, -500.0];
     let cfg = ControllerConfig::default();
     let none = WheelCommander::new(&set, None, &cfg).unwrap();
-    assert_eq!(none.command(&Vector3::zeros(), &speeds, &b, true).dipole_b_am2, Vector3::zeros());
+    assert_eq!(none.command(&Vector3::zeros(), &speeds, &b, true, &Vector3::zeros()).dipole_b_am2, Vector3::zeros());
     let with = WheelCommander::new(&set, Some(&MagnetorquerConfig::default()), &cfg).unwrap();
-    assert!(with.command(&Vector3::zeros(), &speeds, &b, true).dipole_b_am2.norm() > 0.0);
-    assert_eq!(with.command(&Vector3::zeros(), &speeds, &b, false).dipole_b_am2, Vector3::zeros());
+    assert!(with.command(&Vector3::zeros(), &speeds, &b, true, &Vector3::zeros()).dipole_b_am2.norm() > 0.0);
+    assert_eq!(with.command(&Vector3::zeros(), &speeds, &b, false, &Vector3::zeros()).dipole_b_am2, Vector3::zeros());
 }
 
 #[test]
@@ -90,7 +90,15 @@ fn wheels_carry_the_body_torque_less_the_magnetic_torque() {
     // h_w = J_w Σ Ω_j a_j from the plant geometry; the body gets
     // −Σ τ_j a_j + m × B̃ = τ_body, so the wheels' momentum changes by
     // −(their body torque) = −τ_body − k h_w⊥: the dumping.
-    let set = WheelSetConfig { layout: WheelLayout::Pyramid, ..WheelSetConfig::default() };
+    // Frictionless, unquantized wheels: the allocation alone (friction
+    // compensation and the LSB: wheels_flight_command.rs).
+    let set = WheelSetConfig {
+        layout: WheelLayout::Pyramid,
+        viscous_nm_s_rad: 0.0,
+        coulomb_nm: 0.0,
+        torque_lsb_nm: 0.0,
+        ..WheelSetConfig::default()
+    };
     let axes = set.spin_axes_b();
     let cfg = ControllerConfig::default();
     let w = WheelCommander::new(&set, Some(&MagnetorquerConfig::default()), &cfg).unwrap();
@@ -99,7 +107,7 @@ fn wheels_carry_the_body_torque_less_the_magnetic_torque() {
     assert!((w.wheel_momentum_b_nms(&speeds) - h).norm() < 1e-15 * h.norm());
     let b = Vector3::new(1.2e-5, -2.5e-5, 1.9e-5);
     let tau = Vector3::new(4e-7, -2e-7, 1e-7);
-    let c = w.command(&tau, &speeds, &b, true);
+    let c = w.command(&tau, &speeds, &b, true, &Vector3::zeros());
     let wheels: Vector3<f64> = -axes.iter().enumerate().map(|(j, a)| a * c.wheel_torque_nm[j]).sum::<Vector3<f64>>();
     assert!((wheels + c.dipole_b_am2.cross(&b) - tau).norm() < 1e-12 * tau.norm());
     let bh = b.normalize();

@@ -51,7 +51,7 @@ fn fly(layout: WheelLayout, dist: Vector3<f64>, gain: f64) -> Outcome {
         let u = n * t;
         let r = Vector3::new(u.cos(), u.sin() * inc.cos(), u.sin() * inc.sin()) * A_M;
         let b = field.field_eci_t(&r, JD0 + t / 86_400.0); // body = inertial
-        let c = w.command(&-dist, &speeds, &b, true);
+        let c = w.command(&-dist, &speeds, &b, true, &Vector3::zeros());
         if c.dipole_scale < 1.0 {
             out.clipped_steps += 1;
         }

@@ -160,8 +160,10 @@ impl ControllerNode {
         cmd.torque_b_nm = torque.into();
         if let Some(w) = self.wheels.as_ref().filter(|_| e.wheel_count > 0) {
             let field = Vector3::from(e.magnetic_field_b_t);
-            let c = w.command(&torque, &e.wheel_speed_rad_s, &field, e.magnetic_field_valid != 0);
+            let omega = Vector3::from(e.omega_b_rad_s);
+            let c = w.command(&torque, &e.wheel_speed_rad_s, &field, e.magnetic_field_valid != 0, &omega);
             cmd.wheel_torque_nm = c.wheel_torque_nm;
+            cmd.torque_b_nm = c.achieved_b_nm.into();
             cmd.dipole_b_am2 = c.dipole_b_am2.into();
         }
         if !self.delay.is_zero() && e.tick % self.delay_every == 0 {

@@ -16,7 +16,7 @@
 //! | Coulomb friction τ_c | 2e-5 N·m | assumption (a few % of the torque limit) |
 //! | Coulomb smoothing Ω_s | 1 rad/s | assumption (τ_c·tanh(Ω/Ω_s), ≈ 10 rpm) |
 //! | torque LSB | 2.441e-7 N·m | assumption: a 16-bit command over ±8 mN·m |
-//! | torque noise | 1e-6 N·m/√Hz | assumption (motor ripple / current-loop noise) |
+//! | torque noise | 1e-8 N·m/√Hz | assumption (current-loop noise); 1e-6 was the first default: a body-rate random walk of 1.2e-5 (rad/s)/√s, 2.7″ RMS on the pyramid loop with the noise in the estimator's model (0.49″ at 1e-8, 0.36″ at 0) |
 //! | static imbalance U_s | 5e-7 kg·m (0.5 g·mm) | assumption: ISO 1940-1 grade G2.5 for a ≈0.1 kg rotor at 5000 rpm (e = 2.5 mm/s ÷ 523.6 rad/s = 4.8 µm) |
 //! | dynamic imbalance U_d | 5e-9 kg·m² (5 g·mm²) | assumption: U_s times a ≈1 cm rotor half-height |
 //!
@@ -97,7 +97,7 @@ impl Default for WheelSetConfig {
             coulomb_nm: 2e-5,
             coulomb_smoothing_rad_s: 1.0,
             torque_lsb_nm: 2.0 * 8e-3 / 65_536.0,
-            torque_noise_nm_rt_hz: 1e-6,
+            torque_noise_nm_rt_hz: 1e-8,
             static_imbalance_kg_m: 5e-7,
             dynamic_imbalance_kg_m2: 5e-9,
             positions_m: None,
@@ -144,6 +144,20 @@ impl WheelSetConfig {
                     .collect()
             }
         }
+    }
+
+    /// Bearing friction on a rotor at relative speed Ω, N·m, for these
+    /// parameters: −(c_v Ω + τ_c tanh(Ω/Ω_s)) ([`WheelSet::friction_nm`]
+    /// is this law; the flight side compensates it with the flight model's
+    /// values).
+    pub fn friction_nm(&self, speed_rad_s: f64) -> f64 {
+        bearing_friction_nm(self.viscous_nm_s_rad, self.coulomb_nm, self.coulomb_smoothing_rad_s, speed_rad_s)
+    }
+
+    /// The motor torque a command of `command_nm` gets ([`WheelSet::quantize_command`]
+    /// per wheel): clamped to the torque limit, rounded to the LSB.
+    pub fn quantize_nm(&self, command_nm: f64) -> f64 {
+        quantize_torque_nm(self.torque_limit_nm, self.torque_lsb_nm, command_nm)
     }
 
     /// Check every value; errors name the key (relative to this table).
@@ -218,5 +232,23 @@ impl WheelSetConfig {
             }
         }
         out
+    }
+}
+
+/// Bearing friction at relative speed Ω, N·m: −(c_v Ω + τ_c tanh(Ω/Ω_s)).
+pub fn bearing_friction_nm(viscous_nm_s_rad: f64, coulomb_nm: f64, smoothing_rad_s: f64, speed_rad_s: f64) -> f64 {
+    -(viscous_nm_s_rad * speed_rad_s + coulomb_nm * (speed_rad_s / smoothing_rad_s).tanh())
+}
+
+/// A torque command clamped to ±`limit_nm` and rounded to the nearest
+/// multiple of `lsb_nm` (0 = no rounding), never beyond the largest
+/// multiple inside the limit; a non-finite command asks for zero.
+pub fn quantize_torque_nm(limit_nm: f64, lsb_nm: f64, command_nm: f64) -> f64 {
+    let c = if command_nm.is_finite() { command_nm.clamp(-limit_nm, limit_nm) } else { 0.0 };
+    if lsb_nm > 0.0 {
+        let top = (limit_nm / lsb_nm).floor();
+        (c / lsb_nm).round().clamp(-top, top) * lsb_nm
+    } else {
+        c
     }
 }

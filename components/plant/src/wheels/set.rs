@@ -152,7 +152,7 @@ impl WheelSet {
     /// is smooth through zero (within 2 % of τ_c once |Ω| > 2.3 Ω_s); it
     /// only differs from the Coulomb law in the last Ω_s of a spin-down.
     pub fn friction_nm(&self, speed_rad_s: f64) -> f64 {
-        -(self.viscous_nm_s_rad * speed_rad_s + self.coulomb_nm * (speed_rad_s / self.coulomb_smoothing_rad_s).tanh())
+        super::config::bearing_friction_nm(self.viscous_nm_s_rad, self.coulomb_nm, self.coulomb_smoothing_rad_s, speed_rad_s)
     }
 
     /// The motor torque a command asks for, before noise and the speed
@@ -161,16 +161,8 @@ impl WheelSet {
     /// entry asks for zero.
     pub fn quantize_command(&self, command_nm: &WheelVector) -> WheelVector {
         let mut out = [0.0; MAX_WHEELS];
-        let lim = self.torque_limit_nm;
         for (o, c) in out.iter_mut().zip(command_nm).take(self.len()) {
-            let c = if c.is_finite() { c.clamp(-lim, lim) } else { 0.0 };
-            *o = if self.torque_lsb_nm > 0.0 {
-                let q = self.torque_lsb_nm;
-                let top = (lim / q).floor();
-                (c / q).round().clamp(-top, top) * q
-            } else {
-                c
-            };
+            *o = super::config::quantize_torque_nm(self.torque_limit_nm, self.torque_lsb_nm, *c);
         }
         out
     }

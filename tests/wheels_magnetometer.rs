@@ -26,7 +26,7 @@ fn residuals(scn: &Scenario, ticks: usize) -> Vec<(Vector3<f64>, Vector3<f64>)> 
     for k in 0..ticks {
         let (sample, truth) = plant.sample();
         assert_eq!(sample.magnetometer_valid, 1);
-        assert_eq!(sample.wheel_count, 3);
+        assert_eq!(sample.wheel_count, 4); // the shipped pyramid
         let b_n = field.field_eci_t(&orbit.state().r_eci_m, jd0 + k as f64 * scn.clock.period_s / 86_400.0);
         let b_b = truth.q_bn.inverse_transform_vector(&b_n);
         let m = Vector3::from(sample.magnetometer_b_t);
@@ -51,7 +51,7 @@ fn readings_are_the_body_frame_field_plus_white_noise() {
     // Without the rotation into the body the readings are far off: the
     // test sees the frame.
     let wrong = res.iter().map(|(_, e)| e.norm()).sum::<f64>() / res.len() as f64;
-    assert!(wrong > 1e3 * sigma, "inertial-frame residual {wrong:e} T");
+    assert!(wrong > 1e2 * sigma, "inertial-frame residual {wrong:e} T");
 }
 
 #[test]

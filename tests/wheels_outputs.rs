@@ -24,9 +24,17 @@ fn finepoint(args: &[&str]) -> Output {
 fn a_wheel_run_writes_the_wheel_columns_plot_and_summary() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("rw");
+    // The shipped scenario with three orthogonal wheels at 1000 / −1000 / 1500 rpm.
+    let shipped = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/reaction-wheels.toml")).unwrap();
+    let text = shipped
+        .replace("layout = \"pyramid\"", "layout = \"orthogonal\"")
+        .replace("initial_speed_rpm = [1000.0, -1000.0, 1000.0, -1000.0]", "initial_speed_rpm = [1000.0, -1000.0, 1500.0]");
+    assert_ne!(text, shipped);
+    let file = dir.path().join("orthogonal.toml");
+    std::fs::write(&file, text).unwrap();
     let o = finepoint(&[
         "run",
-        "configs/reaction-wheels.toml",
+        file.to_str().unwrap(),
         "--transport",
         "inproc",
         "--set",

@@ -39,9 +39,10 @@ fn the_shipped_wheel_scenario_is_accepted() {
 fn a_bad_wheel_value_is_named_under_actuator_wheels() {
     let err = refused(&["actuator.wheels.torque_limit_nm=-0.001"]);
     assert!(err.contains("`actuator.wheels.torque_limit_nm`"), "{err}");
+    // The shipped set is the 4-wheel pyramid.
     let err = refused(&["actuator.wheels.initial_speed_rpm=[100.0, 200.0]"]);
-    assert!(err.contains("`actuator.wheels.initial_speed_rpm`") && err.contains("3 speeds"), "{err}");
-    let err = refused(&["actuator.wheels.initial_speed_rpm=[100.0, 200.0, 9000.0]"]);
+    assert!(err.contains("`actuator.wheels.initial_speed_rpm`") && err.contains("4 speeds"), "{err}");
+    let err = refused(&["actuator.wheels.initial_speed_rpm=[100.0, 200.0, 9000.0, 0.0]"]);
     assert!(err.contains("`actuator.wheels.initial_speed_rpm[2]`"), "{err}");
     let err = refused(&["actuator.wheels.layout=\"hexagon\""]);
     assert!(err.contains("layout") && err.contains("orthogonal"), "{err}");
@@ -57,7 +58,7 @@ fn a_step_too_coarse_for_the_fastest_wheel_names_the_step_and_the_largest_allowe
     let o = resolve(&[
         "clock.plant_step_s=0.005",
         "actuator.wheels.speed_limit_rpm=1000.0",
-        "actuator.wheels.initial_speed_rpm=[500.0, -500.0, 500.0]",
+        "actuator.wheels.initial_speed_rpm=[500.0, -500.0, 500.0, -500.0]",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // The ideal torquer has no such requirement.

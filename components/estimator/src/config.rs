@@ -204,6 +204,9 @@ pub struct SensorModel {
     pub telescope_sigma_rad: f64,
     /// Guide star unit direction, inertial frame.
     pub guide_star_n: Vector3<f64>,
+    /// The gyro outputs the mean rate over the period (a rate-integrating
+    /// gyro, `[gyro] integrating`), not the rate at the sample instant.
+    pub gyro_integrating: bool,
 }
 
 impl SensorModel {
@@ -218,6 +221,7 @@ impl SensorModel {
             star_tracker_cov_b: Matrix3::from_diagonal(&Vector3::new(c, c, (60.0 * ARCSEC_RAD).powi(2))),
             telescope_sigma_rad: 0.5 * ARCSEC_RAD,
             guide_star_n: guide_star_n.normalize(),
+            gyro_integrating: false,
         }
     }
 }

@@ -61,6 +61,9 @@ pub struct Mekf {
     /// Mean predicted guide-star direction (body frame) over the last
     /// propagated period: what the telescope's exposure integrates.
     exposure_mean_b: Option<Vector3<f64>>,
+    /// Mean predicted body rate over the last propagated period: what an
+    /// integrating gyro measures (`SensorModel::gyro_integrating`).
+    rate_mean_b: Option<Vector3<f64>>,
     /// Consecutive rejections of [star tracker, telescope].
     consecutive_rejections: [u32; 2],
     /// Φ(ω̂) and Q_d(ω̂) of one period.
@@ -132,6 +135,7 @@ impl Mekf {
             rejections: Rejections::default(),
             last_rejected: RejectedFlags::default(),
             exposure_mean_b: None,
+            rate_mean_b: None,
             consecutive_rejections: [0; 2],
             transition,
             last_telescope_step: None,
@@ -232,6 +236,7 @@ impl Mekf {
         let star_b = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&self.model.guide_star_n);
         // Trapezoidal mean of the star direction over the period (the exposure).
         let mut exposure = Vector3::zeros();
+        let mut rate_mean = Vector3::zeros();
         for seg in input.segments(self.dt_s, self.cfg.propagation_substeps as usize) {
             let h = seg.duration_s / seg.substeps.max(1) as f64;
             for i in 0..seg.substeps {
@@ -239,11 +244,14 @@ impl Mekf {
                 let t_mid = seg.start_s + (i as f64 + 0.5) * h;
                 let tau = seg.torque_b_nm + self.x.torque_b_nm + self.x.torque_rate_b_nm_s * t_mid;
                 let before = star_b(&s.q_bn);
+                let rate_before = s.omega_b_rad_s;
                 s = self.body.step(&s, &tau, h);
                 exposure += (0.5 * h / self.dt_s) * (before + star_b(&s.q_bn));
+                rate_mean += (0.5 * h / self.dt_s) * (rate_before + s.omega_b_rad_s);
             }
         }
         self.exposure_mean_b = Some(exposure);
+        self.rate_mean_b = Some(rate_mean);
         self.x.q_bn = s.q_bn;
         self.x.omega_b_rad_s = s.omega_b_rad_s;
         self.x.torque_b_nm += self.x.torque_rate_b_nm_s * self.dt_s;
@@ -284,7 +292,11 @@ impl Mekf {
         } else {
             self.propagate(&m.commanded_torque);
             if let Some(w) = m.gyro_rad_s {
-                rows[0] = Some((Source::Gyro, Row::gyro(&self.x, &w, self.gyro_var())));
+                let row = match (self.model.gyro_integrating, self.rate_mean_b) {
+                    (true, Some(mean)) => Row::gyro_mean(&self.x, &w, self.gyro_var(), &mean, &self.inertia_inv, self.dt_s),
+                    _ => Row::gyro(&self.x, &w, self.gyro_var()),
+                };
+                rows[0] = Some((Source::Gyro, row));
             }
             if let Some(q) = m.star_tracker_q_bn {
                 rows[1] = Some((Source::StarTracker, Row::star_tracker(&self.x, &q, &self.model.star_tracker_cov_b)));

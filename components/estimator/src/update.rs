@@ -42,6 +42,30 @@ impl Row {
         Self { len: 3, residual: res.into(), h: [0, 1, 2].map(|i| unit_row(&[3 + i, 6 + i])), r: Matrix3::identity() * var }
     }
 
+    /// Integrating gyro: ω̃ = mean of ω over [t − T, t] + b + v. The
+    /// prediction is the propagated trajectory's mean rate `mean_b`; with
+    /// τ(t − s) = τ − s τ̇, δω(t − s) = δω − J⁻¹(s δτ − s²/2 δτ̇), so the mean
+    /// error is δω − (T/2) J⁻¹ δτ + (T²/6) J⁻¹ δτ̇ (+ δb).
+    pub fn gyro_mean(
+        x: &StateEstimate,
+        w: &Vector3<f64>,
+        var: f64,
+        mean_b: &Vector3<f64>,
+        inertia_inv: &Matrix3<f64>,
+        period_s: f64,
+    ) -> Self {
+        let res = w - (mean_b + x.gyro_bias_rad_s);
+        let h = [0, 1, 2].map(|i| {
+            let mut row = unit_row(&[3 + i, 6 + i]);
+            for k in 0..3 {
+                row[9 + k] = -0.5 * period_s * inertia_inv[(i, k)];
+                row[12 + k] = period_s * period_s / 6.0 * inertia_inv[(i, k)];
+            }
+            row
+        });
+        Self { len: 3, residual: res.into(), h, r: Matrix3::identity() * var }
+    }
+
     /// Star tracker: q̃ = q ⊗ δq(v); residual is the rotation vector of q̂* ⊗ q̃.
     pub fn star_tracker(x: &StateEstimate, q: &UnitQuaternion<f64>, cov_b: &Matrix3<f64>) -> Self {
         let res = attitude_error_rad(&x.q_bn, q);

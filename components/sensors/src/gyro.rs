@@ -80,6 +80,15 @@ pub struct GyroConfig {
     /// Initial bias per axis, °/h (default: the preset's, 0.1 on each axis
     /// for navigation, 2 for MEMS).
     pub initial_bias_deg_per_h: Option<[f64; 3]>,
+    /// A rate-integrating gyro: each sample is the mean body rate over the
+    /// sample interval (the angle increment over the period, as a fibre-
+    /// optic or ring-laser gyro outputs it), not the rate at the sample
+    /// instant (default false). The flight estimator models it as such.
+    /// With reaction wheels it matters: a wheel's imbalance shakes the body
+    /// at the wheel frequency (≈ 17 Hz at 1000 rpm, rate amplitude ≈ 3e-5
+    /// rad/s at the RW400 default imbalance), which an instantaneous 1 Hz
+    /// sample aliases into a rate error 30× the navigation-grade noise.
+    pub integrating: bool,
 }
 
 impl GyroConfig {

@@ -27,6 +27,7 @@ pub fn sensor_model(scn: &Scenario) -> Result<SensorModel, ConfigError> {
         star_tracker_cov_b: st.covariance_b(),
         telescope_sigma_rad: tel.sigma_rad(),
         guide_star_n: scn.target.direction_n(),
+        gyro_integrating: scn.gyro.integrating,
     })
 }
 

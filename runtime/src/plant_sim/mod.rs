@@ -118,6 +118,10 @@ pub struct PlantSim {
     wheels: Option<wheels::WheelPlant>,
     report: ActuatorReport,
     exposure_mean_t: Option<Vector3<f64>>,
+    /// Mean body rate over the last interval (trapezoidal), for an
+    /// integrating gyro (`[gyro] integrating`).
+    rate_mean_b_rad_s: Option<Vector3<f64>>,
+    gyro_integrating: bool,
 }
 
 /// What the actuator reports about the interval that just ended.
@@ -174,6 +178,8 @@ impl PlantSim {
             wheels,
             report: ActuatorReport::default(),
             exposure_mean_t: None,
+            rate_mean_b_rad_s: None,
+            gyro_integrating: scn.gyro.integrating,
             sc,
         })
     }
@@ -211,7 +217,11 @@ impl PlantSim {
     /// Sample every sensor at the current instant; returns the message and the truth.
     pub fn sample(&mut self) -> (SensorSample, Truth) {
         let bias_before = self.gyro.bias_rad_s();
-        let gyro = self.gyro.sample(&self.att.omega_b_rad_s, self.period_s, &mut self.rng[0]);
+        let rate = match (self.gyro_integrating, self.rate_mean_b_rad_s) {
+            (true, Some(mean)) => mean,
+            _ => self.att.omega_b_rad_s,
+        };
+        let gyro = self.gyro.sample(&rate, self.period_s, &mut self.rng[0]);
         let st = self.star_tracker.sample(&(self.att.q_bn * self.star_tracker_mount), &mut self.rng[1]);
         let outlier = self.telescope.draw_outlier(&mut self.rng[3]);
         let s_t = self.exposure_mean_t.unwrap_or_else(|| self.star_in_telescope(&self.att.q_bn));
@@ -279,6 +289,7 @@ impl PlantSim {
         let switch_steps = switch_steps.min(n);
         let h = self.period_s / n as f64;
         let mut exposure = 0.5 * self.star_in_telescope(&self.att.q_bn);
+        let mut rate_sum = 0.5 * self.att.omega_b_rad_s;
         let mut los_sq = 0.0;
         let mut wheel_saturated = false;
         let applied = if let Some(mut w) = self.wheels.take() {
@@ -296,6 +307,7 @@ impl PlantSim {
                 self.env.step();
                 let wt = if i + 1 == n { 0.5 } else { 1.0 };
                 exposure += wt * self.star_in_telescope(&self.att.q_bn);
+                rate_sum += wt * self.att.omega_b_rad_s;
                 los_sq += self.los_err_sq(&self.att.q_bn);
             }
             self.wheels = Some(w);
@@ -313,12 +325,14 @@ impl PlantSim {
                 self.env.step();
                 let w = if i + 1 == n { 0.5 } else { 1.0 };
                 exposure += w * self.star_in_telescope(&self.att.q_bn);
+                rate_sum += w * self.att.omega_b_rad_s;
                 los_sq += self.los_err_sq(&self.att.q_bn);
             }
             self.held_applied_b_nm = applied;
             applied
         };
         self.exposure_mean_t = Some(exposure / n as f64);
+        self.rate_mean_b_rad_s = Some(rate_sum / n as f64);
         self.report = ActuatorReport {
             previous_b_nm: self.held.torque_b_nm,
             current_b_nm: command.torque_b_nm,

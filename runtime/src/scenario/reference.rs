@@ -98,6 +98,7 @@ pub const KEYS: &[KeyDoc] = &[
     opt("gyro.arw_deg_per_rthr", "°/√h", "angle random walk σ_v (absent: the preset's, 0.0035 navigation / 0.15 mems)", "0.0035"),
     opt("gyro.rrw_rad_per_s1p5", "rad/s^1.5", "rate random walk σ_u (absent: the preset's)", "3.16e-10"),
     opt("gyro.initial_bias_deg_per_h", "°/h", "initial bias per axis (absent: 0.1 navigation / 2 mems)", "[0.1, 0.1, 0.1]"),
+    k("gyro.integrating", "", "true: each sample is the mean rate over the period (rate-integrating gyro; the estimator models it), false (default): the rate at the sample instant"),
     k("star_tracker.cross_sigma_arcsec", "″", "1σ noise about each axis across the boresight"),
     k("star_tracker.roll_sigma_arcsec", "″", "1σ noise about the boresight (roll)"),
     k("star_tracker.boresight_b", "", "boresight direction, body frame (normalised)"),

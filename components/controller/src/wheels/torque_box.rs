@@ -24,7 +24,7 @@
 //! = 7.24e-5 N·m): three orthogonal wheels, A⁺ = I, r = 1,
 //! b = 8e-3 − 7.24e-5 − 4.85e-5 = 7.88e-3 N·m; the 54.74° pyramid,
 //! A Aᵀ = (4/3) I so A⁺ = ¾ Aᵀ and r = ¾ √3 = 1.299, with the default 5 %
-//! null-space cap b = (0.95 · 8e-3 − 7.24e-5) / 1.299 − 4.85e-5 = 5.74e-3 N·m. It is conservative:
+//! null-space cap b = (0.95 · 8e-3 − 7.24e-5) / 1.299 − 4.85e-5 = 5.75e-3 N·m. It is conservative:
 //! the allocation's reachable set (a zonotope) is larger, and the corner
 //! b·(1, 1, 1) of the pyramid is exactly at one wheel's limit only when the
 //! null-space and magnetic torques take their worst signs as well.

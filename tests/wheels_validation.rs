@@ -44,6 +44,9 @@ fn a_bad_wheel_value_is_named_under_actuator_wheels() {
     assert!(err.contains("`actuator.wheels.initial_speed_rpm`") && err.contains("4 speeds"), "{err}");
     let err = refused(&["actuator.wheels.initial_speed_rpm=[100.0, 200.0, 9000.0, 0.0]"]);
     assert!(err.contains("`actuator.wheels.initial_speed_rpm[2]`"), "{err}");
+    // The flight side's wheel keys are checked before any process starts.
+    let err = refused(&["controller.wheel_bias_speed_rpm=6000.0"]);
+    assert!(err.contains("`controller.wheel_bias_speed_rpm`"), "{err}");
     let err = refused(&["actuator.wheels.layout=\"hexagon\""]);
     assert!(err.contains("layout") && err.contains("orthogonal"), "{err}");
 }
@@ -59,6 +62,7 @@ fn a_step_too_coarse_for_the_fastest_wheel_names_the_step_and_the_largest_allowe
         "clock.plant_step_s=0.005",
         "actuator.wheels.speed_limit_rpm=1000.0",
         "actuator.wheels.initial_speed_rpm=[500.0, -500.0, 500.0, -500.0]",
+        "controller.wheel_bias_speed_rpm=300.0",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // The ideal torquer has no such requirement.

@@ -13,7 +13,7 @@
 //! 2 f_orb and gravity gradient dominates there, at the height a closed form
 //! gives for each trial's own inertia, attitude and orbit plane.
 
-use finepoint_plant::constants::MU_EARTH_M3_S2;
+use finepoint_plant::constants::{J2_EARTH, MU_EARTH_M3_S2, R_EARTH_M};
 use finepoint_plant::frames::inertial_to_body;
 use finepoint_plant::orbit::OrbitDispersion;
 use finepoint_plant::spacecraft::InertiaDispersion;
@@ -129,7 +129,14 @@ fn default_dispersion_peaks_on_f_orb_or_2f_orb_with_the_energy_in_band() {
 /// axes add in quadrature.
 fn gg_2f_closed_form_unm_per_rthz(t: &TrialResult, fs_hz: f64) -> f64 {
     let el = &t.setup.elements;
-    let (so, co) = el.raan_rad.sin_cos();
+    // J2 turns the node at Ω̇ = −3/2 n J2 (R⊕/p)² cos i (a few degrees over
+    // the 10 orbits): take the plane at mid-run.
+    let a = el.semi_major_axis_m;
+    let n = (MU_EARTH_M3_S2 / a.powi(3)).sqrt();
+    let p_m = a * (1.0 - el.eccentricity * el.eccentricity);
+    let raan_rate = -1.5 * n * J2_EARTH * (R_EARTH_M / p_m).powi(2) * el.inclination_rad.cos();
+    let raan_mid = el.raan_rad + raan_rate * 0.5 * t.samples as f64 / fs_hz;
+    let (so, co) = raan_mid.sin_cos();
     let (si, ci) = el.inclination_rad.sin_cos();
     let node_n = Vector3::new(co, so, 0.0);
     let normal_n = Vector3::new(so * si, -co * si, ci);
@@ -155,8 +162,10 @@ fn figure_settings_peak_on_2f_orb_where_gravity_gradient_dominates() {
     let a = h2.asd_study_unm_per_rthz;
     assert!(a.gravity_gradient > a.drag && a.gravity_gradient > a.solar, "{a:?}");
     // Each trial's gravity-gradient line at 2 f_orb (bin 2·periods of its own
-    // grid) has the closed-form height; J2 turns the orbit plane a few
-    // degrees over 10 orbits, hence the tolerance.
+    // grid) has the closed-form height, for the orbit plane at mid-run (J2
+    // turns it a few degrees over 10 orbits; the initial plane missed by
+    // 5.4 % on trial 4 after the trial seeds became 63-bit and the
+    // attitudes changed).
     let mut closed_max = 0.0f64;
     for t in &r.trials {
         let expect = gg_2f_closed_form_unm_per_rthz(t, o.sample_rate_hz);

@@ -33,8 +33,11 @@ fn field_tables_match_the_encoding() {
 fn sizes_are_stable() {
     // Changing these changes the log format: bump its version.
     // SensorSample: tick, t_ns, gyro 3, quaternion 4, LOS 2, two u32 flags,
-    // previous and current command 3 + 3, switch instant, publish stamp.
-    assert_eq!(std::mem::size_of::<SensorSample>(), 8 * 2 + 8 * 9 + 4 * 2 + 8 * 6 + 8 * 2);
-    assert_eq!(std::mem::size_of::<Estimate>(), 8 * 4 + 4 * 2 + 8 * (4 + 3 * 5 + 225) + 8);
-    assert_eq!(std::mem::size_of::<Command>(), 8 * 2 + 24 + 16 + 32);
+    // previous and current command 3 + 3, switch instant, wheel speeds 4,
+    // magnetometer 3, two u32 (wheel count, magnetometer valid), publish stamp.
+    assert_eq!(std::mem::size_of::<SensorSample>(), 8 * 2 + 8 * 9 + 4 * 2 + 8 * 6 + 8 + 8 * 7 + 4 * 2 + 8);
+    // Estimate: + wheel speeds 4, field 3, two u32.
+    assert_eq!(std::mem::size_of::<Estimate>(), 8 * 4 + 4 * 2 + 8 * (4 + 3 * 5 + 225) + 8 + 8 * 7 + 4 * 2);
+    // Command: tick, t_ns, torque 3, four u32, wheel torques 4, dipole 3, four timing stamps.
+    assert_eq!(std::mem::size_of::<Command>(), 8 * 2 + 24 + 16 + 8 * 7 + 32);
 }

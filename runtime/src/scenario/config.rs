@@ -399,6 +399,13 @@ impl Scenario {
         self.flight_model.validate().map_err(|e| e.under("flight_model"))?;
         self.timing.validate(&self.clock).map_err(|e| e.under("timing"))?;
         self.report.validate().map_err(|e| e.under("report"))?;
+        if self.actuator.kind == ActuatorKind::ReactionWheels {
+            // The flight side's wheel keys (bias speed, null-space share, the
+            // torque box) are checked where the allocation is built: here,
+            // before any node process starts, so a bad one exits 2 on every
+            // transport.
+            self.flight_model()?;
+        }
         Ok(())
     }
 }

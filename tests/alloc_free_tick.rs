@@ -216,3 +216,42 @@ fn a_record_written_to_the_log_does_not_allocate() {
         assert_eq!((a.sample, a.estimate, a.command), (b.sample, b.estimate, b.command));
     }
 }
+
+/// A warmed-up controller tick with reaction wheels (allocation, null-space
+/// law, desaturation) allocates nothing more than without them: 0 with the
+/// LQR law, exactly clarabel's one per MPC tick.
+#[test]
+fn warmed_up_wheel_ticks_do_not_allocate() {
+    for (name, clarabel_allocs) in [("paper-demo", 1), ("lqr-baseline", 0)] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs").join(format!("{name}.toml"));
+        let text = std::fs::read_to_string(path).unwrap().replace("plant_step_s = 0.01", "plant_step_s = 0.001")
+            + "\n[actuator]\nkind = \"reaction_wheels\"\n[actuator.wheels]\nlayout = \"pyramid\"\n[actuator.magnetorquer]\n";
+        let scn = finepoint_runtime::scenario::parse_scenario(&text, Path::new("wheels.toml")).unwrap();
+        let mut ctl = ControllerNode::from_scenario(&scn).unwrap();
+        let mut cmd = finepoint_msgs::Command::default();
+        let mut tick = |k: u64, cmd: &mut finepoint_msgs::Command| {
+            let q = scn.target.attitude()
+                * nalgebra::UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(2e-5, -1e-5, 3e-6) * (k as f64).sin());
+            let e = finepoint_msgs::Estimate {
+                tick: k,
+                valid: 1,
+                q_bn: [q.w, q.i, q.j, q.k],
+                omega_b_rad_s: [1e-6, 0.0, -1e-6],
+                wheel_speed_rad_s: [120.0 + k as f64, -90.0, 100.0, -110.0],
+                magnetic_field_b_t: [2e-5, -1e-5, 3e-5],
+                wheel_count: 4,
+                magnetic_field_valid: 1,
+                ..Default::default()
+            };
+            ctl.handle_into(&e, cmd);
+        };
+        for k in 0..20 {
+            tick(k, &mut cmd);
+        }
+        for k in 20..40 {
+            let n = allocations(|| tick(k, &mut cmd));
+            assert_eq!(n, clarabel_allocs, "{name} tick {k}: {n} allocations");
+            assert!(cmd.wheel_torque_nm.iter().all(|t| *t != 0.0) && cmd.dipole_b_am2 != [0.0; 3], "{name}: wheels commanded");
+        }
+    }
+}

@@ -194,7 +194,7 @@ fn campaign_files_are_validated_naming_file_and_key() {
 fn pointing_stays_at_or_below_total_sensing_over_1e_3_to_3_arcsec() {
     let shipped = repo("configs/campaigns/pointing-vs-sensing.toml");
     let text0 = std::fs::read_to_string(&shipped).unwrap();
-    let mut v: toml::Value = toml::from_str(&text0).unwrap();
+    let v: toml::Value = toml::from_str(&text0).unwrap();
     // The shipped sweep is the study's: 46 levels, 1e-4″ × 1.3^k total.
     let g = &v["sweep"][0]["geometric"];
     assert_eq!((g["first"].as_float(), g["ratio"].as_float(), g["count"].as_integer()), (Some(1e-4), Some(1.3), Some(46)));
@@ -202,15 +202,8 @@ fn pointing_stays_at_or_below_total_sensing_over_1e_3_to_3_arcsec() {
     assert_eq!((v["warmup_s"].as_float(), v["measure_s"].as_float()), (Some(120.0), Some(600.0)));
     // A few of its levels, with its dispersions, two trials each.
     let totals = [1e-3, 1e-2, 0.1, 1.0, 3.0];
-    let per_axis: Vec<toml::Value> = totals.iter().map(|t| toml::Value::Float(t / 2f64.sqrt())).collect();
-    let sweep = v["sweep"][0].as_table_mut().unwrap();
-    sweep.remove("geometric");
-    sweep.insert("values".into(), toml::Value::Array(per_axis));
-    v["scenario"] = toml::Value::String(repo("configs/paper-demo.toml").display().to_string());
-    v["trials_per_level"] = toml::Value::Integer(2);
     let tmp = tempfile::tempdir().unwrap();
-    let file = tmp.path().join("pvs.toml");
-    std::fs::write(&file, toml::to_string(&v).unwrap()).unwrap();
+    let file = sweep_at_totals(v, &totals, 2, tmp.path());
     let out = tmp.path().join("out");
     let o = run_campaign(&file, &out, &[]);
     assert!(o.status.success(), "{}", text(&o));

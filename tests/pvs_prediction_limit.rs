@@ -89,17 +89,10 @@ fn limit(total_arcsec: f64) -> f64 {
 #[test]
 fn pointing_tracks_the_estimators_one_step_prediction_limit() {
     let shipped = repo("configs/campaigns/pointing-vs-sensing.toml");
-    let mut v: toml::Value = toml::from_str(&std::fs::read_to_string(&shipped).unwrap()).unwrap();
+    let v: toml::Value = toml::from_str(&std::fs::read_to_string(&shipped).unwrap()).unwrap();
     let totals = [1.06e-3, 2.33e-3, 5.12e-3, 1.13e-2, 5.43e-2, 0.2, 1.0, 3.0];
-    let per_axis: Vec<toml::Value> = totals.iter().map(|t| toml::Value::Float(t / 2f64.sqrt())).collect();
-    let sweep = v["sweep"][0].as_table_mut().unwrap();
-    sweep.remove("geometric");
-    sweep.insert("values".into(), toml::Value::Array(per_axis));
-    v["scenario"] = toml::Value::String(repo("configs/paper-demo.toml").display().to_string());
-    v["trials_per_level"] = toml::Value::Integer(2);
     let tmp = tempfile::tempdir().unwrap();
-    let file = tmp.path().join("pvs.toml");
-    std::fs::write(&file, toml::to_string(&v).unwrap()).unwrap();
+    let file = sweep_at_totals(v, &totals, 2, tmp.path());
     let out: &Path = &tmp.path().join("out");
     let o = run_campaign(&file, out, &["--transport", "direct"]);
     assert!(o.status.success(), "{}", text(&o));

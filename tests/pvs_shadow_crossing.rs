@@ -18,20 +18,28 @@
 use std::path::Path;
 use std::process::Command;
 
-#[test]
-fn a_shadow_crossing_does_not_lock_the_fine_telescope_out() {
+/// Trial `index` of the shipped sweep at `trials` per level, rerun alone
+/// over direct calls: its trials.jsonl line.
+fn rerun_trial(trials: &str, index: u64) -> serde_json::Value {
     let campaign = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/campaigns/pointing-vs-sensing.toml");
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
+    let k = index.to_string();
     let o = Command::new(env!("CARGO_BIN_EXE_finepoint"))
-        .args(["campaign", campaign.to_str().unwrap(), "--trials", "2", "--trial", "20", "--transport", "direct", "--out"])
+        .args(["campaign", campaign.to_str().unwrap(), "--trials", trials, "--trial", &k, "--transport", "direct", "--out"])
         .arg(&out)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let line = std::fs::read_to_string(out.join("trials.jsonl")).unwrap();
     let t: serde_json::Value = serde_json::from_str(line.lines().next().unwrap()).unwrap();
-    assert_eq!(t["index"], 20);
+    assert_eq!(t["index"], index);
+    t
+}
+
+#[test]
+fn a_shadow_crossing_does_not_lock_the_fine_telescope_out() {
+    let t = rerun_trial("2", 20);
     let total = t["sensing_per_axis_arcsec"].as_f64().unwrap() * 2f64.sqrt();
     assert!((total - 1e-4 * 1.3f64.powi(10)).abs() < 1e-12, "level {total}″");
     let m = &t["metrics"];
@@ -42,18 +50,7 @@ fn a_shadow_crossing_does_not_lock_the_fine_telescope_out() {
 
 #[test]
 fn a_drag_torque_kink_at_a_low_perigee_does_not_lock_the_fine_telescope_out() {
-    let campaign = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/campaigns/pointing-vs-sensing.toml");
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("out");
-    let o = Command::new(env!("CARGO_BIN_EXE_finepoint"))
-        .args(["campaign", campaign.to_str().unwrap(), "--trials", "5", "--trial", "120", "--transport", "direct", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let line = std::fs::read_to_string(out.join("trials.jsonl")).unwrap();
-    let t: serde_json::Value = serde_json::from_str(line.lines().next().unwrap()).unwrap();
-    assert_eq!(t["index"], 120);
+    let t = rerun_trial("5", 120);
     let total = t["sensing_per_axis_arcsec"].as_f64().unwrap() * 2f64.sqrt();
     assert!((total - 1e-4 * 1.3f64.powi(24)).abs() < 1e-12, "level {total}″");
     let perigee_km = {

@@ -45,3 +45,19 @@ pub fn summary_without_throughput(dir: &Path) -> serde_json::Value {
 pub fn lines(dir: &Path) -> Vec<String> {
     std::fs::read_to_string(dir.join("trials.jsonl")).unwrap().lines().map(str::to_string).collect()
 }
+
+/// `campaign` (a parsed campaign file, its `scenario` path relative to it)
+/// with its first sweep replaced by the per-axis telescope σ of `totals`
+/// (total sensing error = √2 × per axis), paper-demo as the base and
+/// `trials` per level, written into `dir`: the file's path.
+pub fn sweep_at_totals(mut v: toml::Value, totals: &[f64], trials: i64, dir: &Path) -> PathBuf {
+    let per_axis: Vec<toml::Value> = totals.iter().map(|t| toml::Value::Float(t / 2f64.sqrt())).collect();
+    let sweep = v["sweep"][0].as_table_mut().unwrap();
+    sweep.remove("geometric");
+    sweep.insert("values".into(), toml::Value::Array(per_axis));
+    v["scenario"] = toml::Value::String(repo("configs/paper-demo.toml").display().to_string());
+    v["trials_per_level"] = toml::Value::Integer(trials);
+    let file = dir.join("pvs.toml");
+    std::fs::write(&file, toml::to_string(&v).unwrap()).unwrap();
+    file
+}

@@ -47,6 +47,10 @@ fn a_bad_wheel_value_is_named_under_actuator_wheels() {
     // The flight side's wheel keys are checked before any process starts.
     let err = refused(&["controller.wheel_bias_speed_rpm=6000.0"]);
     assert!(err.contains("`controller.wheel_bias_speed_rpm`"), "{err}");
+    // Magnetorquers so strong that their torque margin eats the wheels' box:
+    // the dipole limit is named, not the null-space share.
+    let err = refused(&["actuator.magnetorquer.dipole_limit_am2=[100.0, 100.0, 100.0]"]);
+    assert!(err.contains("`actuator.magnetorquer.dipole_limit_am2`"), "{err}");
     let err = refused(&["actuator.wheels.layout=\"hexagon\""]);
     assert!(err.contains("layout") && err.contains("orthogonal"), "{err}");
 }

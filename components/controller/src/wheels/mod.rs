@@ -111,11 +111,23 @@ impl WheelCommander {
         let friction_max_nm = -set.friction_nm(set.speed_limit_rpm * finepoint_plant::wheels::RPM_TO_RAD_S);
         let torque_box_nm = torque_box::torque_box_nm(&allocator, tau_m, friction_max_nm);
         if torque_box_nm <= 0.0 {
-            return Err(ConfigError::new(
-                "controller.wheel_null_torque_fraction",
-                cfg.wheel_null_torque_fraction,
-                "a share that leaves the wheels torque for the controller (the box (limit − null-space cap)/r − magnetic margin must be > 0)",
-            ));
+            // Name what eats the limit: the magnetorquers' torque margin on
+            // its own, else the null-space share.
+            let without_mtq = torque_box::torque_box_nm(&allocator, 0.0, friction_max_nm);
+            return Err(match magnetorquer {
+                Some(m) if without_mtq > 0.0 => ConfigError::new(
+                    "actuator.magnetorquer.dipole_limit_am2",
+                    format!("{:?}", m.dipole_limit_am2),
+                    format!(
+                        "dipoles whose largest torque |m|·70 µT ({tau_m:.3e} N·m) leaves the wheels torque for the controller (below {without_mtq:.3e} N·m)"
+                    ),
+                ),
+                _ => ConfigError::new(
+                    "controller.wheel_null_torque_fraction",
+                    cfg.wheel_null_torque_fraction,
+                    "a share that leaves the wheels torque for the controller (the box (limit − null-space cap − friction)/r − magnetic margin must be > 0)",
+                ),
+            });
         }
         let mut axes_b = [Vector3::zeros(); 4];
         for (j, a) in axes_b.iter_mut().enumerate().take(allocator.count()) {

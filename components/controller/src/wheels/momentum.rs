@@ -14,8 +14,9 @@
 //! part along the field cannot be dumped at that instant; the field turns
 //! over the orbit, so every direction is dumped on average). The wheels
 //! carry the body torque the controller wants *less* this torque, so the
-//! body still gets `torque_b_nm` while the wheels are torqued by +k h_w⊥:
-//! dh_w⊥/dt = −k h_w⊥ + (what the controller asks for).
+//! body still gets `torque_b_nm` while the wheels put +k h_w⊥ on it; their
+//! momentum then obeys dh_w/dt = −τ_body − k h_w⊥ (the dumping, plus what
+//! the controller asks of the body).
 //!
 //! **Clipping.** If a component exceeds its per-axis dipole limit the whole
 //! dipole is scaled by min_i limit_i/|m_i| (direction kept, so the torque

@@ -29,6 +29,8 @@ struct Outcome {
     final_h: f64,
     max_h_second_orbit: f64,
     min_speed: f64,
+    /// Steps at which a wheel's speed had left the sign of its bias (a zero crossing).
+    sign_flips: usize,
     clipped_steps: usize,
 }
 
@@ -45,7 +47,8 @@ fn fly(layout: WheelLayout, dist: Vector3<f64>, gain: f64) -> Outcome {
     // Start at the bias (4 wheels) or at rest (3): zero net momentum.
     let mut speeds = w.allocator().bias_speeds_rad_s();
     let (dt, steps) = (1.0, (2.0 * period).round() as usize);
-    let mut out = Outcome { final_h: 0.0, max_h_second_orbit: 0.0, min_speed: f64::INFINITY, clipped_steps: 0 };
+    let mut out = Outcome { final_h: 0.0, max_h_second_orbit: 0.0, min_speed: f64::INFINITY, sign_flips: 0, clipped_steps: 0 };
+    let bias = speeds;
     for k in 0..steps {
         let t = k as f64 * dt;
         let u = n * t;
@@ -55,10 +58,13 @@ fn fly(layout: WheelLayout, dist: Vector3<f64>, gain: f64) -> Outcome {
         if c.dipole_scale < 1.0 {
             out.clipped_steps += 1;
         }
-        for (s, tau) in speeds.iter_mut().zip(c.wheel_torque_nm).take(set.count()) {
+        for (j, (s, tau)) in speeds.iter_mut().zip(c.wheel_torque_nm).enumerate().take(set.count()) {
             *s += tau / set.inertia_kg_m2 * dt;
             if layout == WheelLayout::Pyramid {
                 out.min_speed = out.min_speed.min(s.abs());
+                if s.signum() != bias[j].signum() {
+                    out.sign_flips += 1;
+                }
             }
         }
         let h = w.wheel_momentum_b_nms(&speeds).norm();
@@ -99,7 +105,7 @@ fn default_gain_dumps_the_secular_build_up_over_an_orbit() {
         assert!(hard.max_h_second_orbit < 0.5 * capacity, "{layout:?}: {:.3e}", hard.max_h_second_orbit);
         if layout == WheelLayout::Pyramid {
             assert!(dumped.min_speed > 0.9 * 1000.0 * std::f64::consts::TAU / 60.0, "min speed {}", dumped.min_speed);
-            assert!(hard.min_speed > 0.0, "no zero crossing");
+            assert_eq!(hard.sign_flips, 0, "no zero crossing");
         }
     }
 }

@@ -91,12 +91,12 @@ fn a_retyped_field_of_equal_size_is_refused_by_its_layout_hash() {
     let Some(err) = refused("iterations-f32") else { return };
     assert!(err.contains("channel `command`"), "{err}");
     assert!(err.contains("layout hash"), "{err}");
-    assert!(!err.contains("size 96"), "{err}");
+    assert!(!err.contains("size 152"), "{err}");
 }
 
 #[test]
 fn a_struct_of_another_size_is_refused_naming_both_sizes() {
     let Some(err) = refused("extra-field") else { return };
     assert!(err.contains("channel `command`"), "{err}");
-    assert!(err.contains("size 96 bytes (expected 88)"), "{err}");
+    assert!(err.contains("size 152 bytes (expected 144)"), "{err}");
 }

@@ -93,6 +93,30 @@ fn plot_err(path: &std::path::Path, e: impl std::fmt::Display) -> OutputError {
     OutputError::Plot { path: path.to_path_buf(), message: e.to_string() }
 }
 
+/// Draw `s` (solid or dashed, 2 px) with its legend entry, skipping
+/// non-finite points and those `keep(x, y)` refuses (e.g. non-positive ones
+/// on a log axis).
+pub(crate) fn draw_curve<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    s: &Series,
+    keep: impl Fn(f64, f64) -> bool,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|&(x, y)| x.is_finite() && y.is_finite() && keep(x, y)).collect();
+    let color = s.color;
+    let style = color.stroke_width(2);
+    let anno = if s.dashed {
+        chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?
+    } else {
+        chart.draw_series(LineSeries::new(pts, style))?
+    };
+    anno.label(s.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+    Ok(())
+}
+
 type SvgArea<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 type SvgResult = Result<(), DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>>;
 
@@ -190,16 +214,7 @@ impl LogLogChart {
             )))?;
         }
         for s in &self.series {
-            let pts: Vec<(f64, f64)> =
-                s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite() && *x > 0.0 && *y > 0.0).collect();
-            let color = s.color;
-            let style = color.stroke_width(2);
-            let anno = if s.dashed {
-                chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?
-            } else {
-                chart.draw_series(LineSeries::new(pts, style))?
-            };
-            anno.label(s.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+            draw_curve(&mut chart, s, |x, y| x > 0.0 && y > 0.0)?;
         }
         chart
             .configure_series_labels()

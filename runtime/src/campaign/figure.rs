@@ -10,7 +10,7 @@ use super::plan::LevelInfo;
 use super::summary::{CampaignSummary, LevelSummary};
 use super::CampaignError;
 use crate::output::OutputDir;
-use crate::plot::{bounds, render_svg, LogLogChart, Series, PALETTE};
+use crate::plot::{bounds, draw_curve, render_svg, LogLogChart, Series, PALETTE};
 use plotters::prelude::*;
 use std::path::PathBuf;
 
@@ -200,14 +200,7 @@ fn draw_linear_x<DB: DrawingBackend>(
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()?;
     for s in series {
-        let pts: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
-        let (color, style) = (s.color, s.color.stroke_width(2));
-        let anno = if s.dashed {
-            chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?
-        } else {
-            chart.draw_series(LineSeries::new(pts, style))?
-        };
-        anno.label(s.name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(2)));
+        draw_curve(&mut chart, s, |_, y| y > 0.0)?;
     }
     chart
         .configure_series_labels()

@@ -3,7 +3,7 @@
 //! the plant's truth; the torque it propagates with is the actuator's
 //! report of the commands it executed.
 
-use crate::scenario::Scenario;
+use crate::scenario::{FlightModel, Scenario};
 use finepoint_estimator::{EstimatorError, Measurements, Mekf, SensorModel, TorqueInput};
 use finepoint_msgs::{rejected, Estimate, SensorSample};
 use finepoint_plant::frames::{quat_from_wxyz, quat_to_wxyz};
@@ -16,7 +16,10 @@ use std::time::Instant;
 
 /// What the flight estimator knows: the flight model's inertia and the sensor specs.
 pub fn sensor_model(scn: &Scenario) -> Result<SensorModel, ConfigError> {
-    let flight = scn.flight_model()?;
+    sensor_model_of(scn, &scn.flight_model()?)
+}
+
+fn sensor_model_of(scn: &Scenario, flight: &FlightModel) -> Result<SensorModel, ConfigError> {
     let gyro = Gyro::new(&scn.gyro)?;
     let st = StarTracker::new(&scn.star_tracker)?;
     let tel = Telescope::new(&scn.telescope, &scn.sensing_budget, 1.0 / scn.clock.period_s)?;
@@ -40,11 +43,11 @@ pub fn sensor_model(scn: &Scenario) -> Result<SensorModel, ConfigError> {
 /// overconfident: the RW400 assumption of 1e-8 N·m/√Hz on the 4-wheel
 /// pyramid gave NEES 1 489 and 1.93″ RMS against 0.32″ without noise.
 fn with_wheel_noise(
-    scn: &Scenario,
+    flight: &FlightModel,
     model: &SensorModel,
     mut cfg: finepoint_estimator::MekfConfig,
-) -> Result<finepoint_estimator::MekfConfig, ConfigError> {
-    let Some(set) = scn.flight_model()?.wheels else { return Ok(cfg) };
+) -> finepoint_estimator::MekfConfig {
+    let Some(set) = &flight.wheels else { return cfg };
     let rho = set.torque_noise_nm_rt_hz;
     if rho > 0.0 {
         let axes = set.spin_axes_b();
@@ -53,7 +56,7 @@ fn with_wheel_noise(
         let q = rho * per_axis / j_min;
         cfg.rate_noise_rad_s_per_rts = cfg.rate_noise_rad_s_per_rts.hypot(q);
     }
-    Ok(cfg)
+    cfg
 }
 
 /// The estimator node.
@@ -64,8 +67,9 @@ pub struct EstimatorNode {
 impl EstimatorNode {
     /// Build from a scenario.
     pub fn from_scenario(scn: &Scenario) -> Result<Self, EstimatorError> {
-        let model = sensor_model(scn)?;
-        let cfg = with_wheel_noise(scn, &model, scn.estimator.clone())?;
+        let flight = scn.flight_model()?;
+        let model = sensor_model_of(scn, &flight)?;
+        let cfg = with_wheel_noise(&flight, &model, scn.estimator.clone());
         Ok(Self { mekf: Mekf::new(model, cfg, scn.clock.period_s)? })
     }
 

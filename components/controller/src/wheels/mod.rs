@@ -168,13 +168,14 @@ impl WheelCommander {
         field_valid: bool,
         omega_b_rad_s: &Vector3<f64>,
     ) -> WheelCommand {
+        let h_w_b_nms = self.wheel_momentum_b_nms(speed_rad_s);
         let dipole = match &self.desaturation {
-            Some(d) => d.dipole_b_am2(&self.wheel_momentum_b_nms(speed_rad_s), field_b_t, field_valid),
+            Some(d) => d.dipole_b_am2(&h_w_b_nms, field_b_t, field_valid),
             None => DipoleCommand { dipole_b_am2: Vector3::zeros(), scale: 1.0 },
         };
         let magnetic =
             if dipole.dipole_b_am2 == Vector3::zeros() { Vector3::zeros() } else { dipole.dipole_b_am2.cross(field_b_t) };
-        let gyroscopic = omega_b_rad_s.cross(&self.wheel_momentum_b_nms(speed_rad_s));
+        let gyroscopic = omega_b_rad_s.cross(&h_w_b_nms);
         let wheels = self.allocator.allocate(&(torque_b_nm - magnetic + gyroscopic), speed_rad_s);
         let mut wheel_torque_nm = wheels.torque_nm;
         let limit = self.set.torque_limit_nm;

@@ -23,6 +23,7 @@
 //! count. The ideal torquer's path is unchanged, bit for bit.
 
 mod command;
+mod interval;
 mod wheels;
 
 pub use command::ActuatorCommand;
@@ -288,9 +289,7 @@ impl PlantSim {
         let n = self.steps_per_tick;
         let switch_steps = switch_steps.min(n);
         let h = self.period_s / n as f64;
-        let mut exposure = 0.5 * self.star_in_telescope(&self.att.q_bn);
-        let mut rate_sum = 0.5 * self.att.omega_b_rad_s;
-        let mut los_sq = 0.0;
+        let mut sums = interval::IntervalSums::start(self);
         let mut wheel_saturated = false;
         let applied = if let Some(mut w) = self.wheels.take() {
             let (mut after, mut all) = (Vector3::zeros(), Vector3::zeros());
@@ -305,10 +304,7 @@ impl PlantSim {
                     after += step.actuator_b_nm;
                 }
                 self.env.step();
-                let wt = if i + 1 == n { 0.5 } else { 1.0 };
-                exposure += wt * self.star_in_telescope(&self.att.q_bn);
-                rate_sum += wt * self.att.omega_b_rad_s;
-                los_sq += self.los_err_sq(&self.att.q_bn);
+                sums.add_step(self, i + 1 == n);
             }
             self.wheels = Some(w);
             if switch_steps < n {
@@ -323,16 +319,13 @@ impl PlantSim {
                 let tau = u + self.disturbance(&self.att.q_bn);
                 self.att = self.body.step(&self.att, &tau, h);
                 self.env.step();
-                let w = if i + 1 == n { 0.5 } else { 1.0 };
-                exposure += w * self.star_in_telescope(&self.att.q_bn);
-                rate_sum += w * self.att.omega_b_rad_s;
-                los_sq += self.los_err_sq(&self.att.q_bn);
+                sums.add_step(self, i + 1 == n);
             }
             self.held_applied_b_nm = applied;
             applied
         };
-        self.exposure_mean_t = Some(exposure / n as f64);
-        self.rate_mean_b_rad_s = Some(rate_sum / n as f64);
+        self.exposure_mean_t = Some(sums.exposure / n as f64);
+        self.rate_mean_b_rad_s = Some(sums.rate / n as f64);
         self.report = ActuatorReport {
             previous_b_nm: self.held.torque_b_nm,
             current_b_nm: command.torque_b_nm,
@@ -340,7 +333,8 @@ impl PlantSim {
         };
         self.held = *command;
         self.tick += 1;
-        let interval = Interval { switch_steps: switch_steps as u32, los_err_sq_mean_rad2: los_sq / n as f64, wheel_saturated };
+        let interval =
+            Interval { switch_steps: switch_steps as u32, los_err_sq_mean_rad2: sums.los_sq / n as f64, wheel_saturated };
         (applied, interval)
     }
 }

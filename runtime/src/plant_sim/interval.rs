@@ -1,0 +1,29 @@
+//! What the plant integrates over a control interval, step by step.
+
+use super::PlantSim;
+use nalgebra::Vector3;
+
+/// What the plant integrates over a control interval, one plant step at a
+/// time, for both actuators: the telescope's exposure (trapezoidal mean of
+/// the star direction), the integrating gyro's mean rate (trapezoidal) and
+/// the squared line-of-sight error at each step's end.
+pub(super) struct IntervalSums {
+    pub(super) exposure: Vector3<f64>,
+    pub(super) rate: Vector3<f64>,
+    pub(super) los_sq: f64,
+}
+
+impl IntervalSums {
+    /// The trapezoids' first half-weight, at t_k.
+    pub(super) fn start(p: &PlantSim) -> Self {
+        Self { exposure: 0.5 * p.star_in_telescope(&p.att.q_bn), rate: 0.5 * p.att.omega_b_rad_s, los_sq: 0.0 }
+    }
+
+    /// After a plant step (`last`: the interval's final one, half weight).
+    pub(super) fn add_step(&mut self, p: &PlantSim, last: bool) {
+        let w = if last { 0.5 } else { 1.0 };
+        self.exposure += w * p.star_in_telescope(&p.att.q_bn);
+        self.rate += w * p.att.omega_b_rad_s;
+        self.los_sq += p.los_err_sq(&p.att.q_bn);
+    }
+}

@@ -42,8 +42,13 @@ pub struct ControllerConfig {
     pub kind: ControllerKind,
     /// Prediction horizon N (10–100, default 20).
     pub horizon: usize,
-    /// Bryson reference of the attitude error, arcsec: Q_θ = 1/θ_ref².
+    /// Bryson reference of the attitude error across the boresight (body y
+    /// and z), arcsec: Q_θ = 1/θ_ref².
     pub attitude_ref_arcsec: f64,
+    /// Bryson reference of the roll error about the boresight (body +x),
+    /// arcsec (default: `attitude_ref_arcsec`). The telescope cannot see
+    /// roll; its estimate is star-tracker class.
+    pub roll_ref_arcsec: Option<f64>,
     /// Bryson reference of the rate, arcsec/s: Q_ω = 1/ω_ref² (default 0.3).
     /// Measured on paper-demo: 1.0 points 0.314″ with an exact flight model
     /// but goes unstable under a 10 % / 10° inertia error (the command flips
@@ -113,6 +118,7 @@ impl Default for ControllerConfig {
             kind: ControllerKind::Mpc,
             horizon: 20,
             attitude_ref_arcsec: 0.1,
+            roll_ref_arcsec: None,
             rate_ref_arcsec_s: 0.3,
             torque_ref_nm: 1e-6,
             torque_limit_nm: finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM,
@@ -135,6 +141,9 @@ impl ControllerConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         in_range("horizon", self.horizon as f64, 10.0, 100.0)?;
         positive("attitude_ref_arcsec", self.attitude_ref_arcsec)?;
+        if let Some(r) = self.roll_ref_arcsec {
+            positive("roll_ref_arcsec", r)?;
+        }
         positive("rate_ref_arcsec_s", self.rate_ref_arcsec_s)?;
         positive("torque_ref_nm", self.torque_ref_nm)?;
         positive("torque_limit_nm", self.torque_limit_nm)?;
@@ -150,11 +159,18 @@ impl ControllerConfig {
         Ok(())
     }
 
-    /// State weight Q (6 × 6, rad and rad/s).
+    /// The Bryson references of the state [θ_x, θ_y, θ_z, ω_x, ω_y, ω_z]
+    /// (rad and rad/s).
+    pub fn state_refs(&self) -> SMatrix<f64, 6, 1> {
+        let a = self.attitude_ref_arcsec * ARCSEC_RAD;
+        let roll = self.roll_ref_arcsec.map_or(a, |r| r * ARCSEC_RAD);
+        let w = self.rate_ref_arcsec_s * ARCSEC_RAD;
+        SMatrix::<f64, 6, 1>::from_column_slice(&[roll, a, a, w, w, w])
+    }
+
+    /// State weight Q (6 × 6, rad and rad/s): 1/ref² on the diagonal.
     pub fn q(&self) -> SMatrix<f64, 6, 6> {
-        let qt = 1.0 / (self.attitude_ref_arcsec * ARCSEC_RAD).powi(2);
-        let qw = 1.0 / (self.rate_ref_arcsec_s * ARCSEC_RAD).powi(2);
-        SMatrix::<f64, 6, 6>::from_diagonal(&SMatrix::<f64, 6, 1>::from_column_slice(&[qt, qt, qt, qw, qw, qw]))
+        SMatrix::<f64, 6, 6>::from_diagonal(&self.state_refs().map(|r| 1.0 / (r * r)))
     }
 
     /// Net-torque weight R (3 × 3, N·m).

@@ -207,11 +207,18 @@ pub struct SensorModel {
     /// The gyro outputs the mean rate over the period (a rate-integrating
     /// gyro, `[gyro] integrating`), not the rate at the sample instant.
     pub gyro_integrating: bool,
+    /// The stated 1σ error of each principal moment of `inertia_b_kg_m2`,
+    /// as a fraction (what the designers believe; module `inertia`).
+    pub inertia_moment_sigma: f64,
+    /// The stated 1σ rotation of the principal frame of
+    /// `inertia_b_kg_m2`, per axis, rad.
+    pub inertia_axis_sigma_rad: f64,
 }
 
 impl SensorModel {
     /// The PHYSICS.md defaults: navigation gyro, 10″/10″/60″ tracker along
-    /// −z, 0.5″ telescope, for the given inertia and guide star.
+    /// −z, 0.5″ telescope, for the given inertia and guide star, the
+    /// inertia believed exact.
     pub fn paper_default(inertia_b_kg_m2: Matrix3<f64>, guide_star_n: Vector3<f64>) -> Self {
         let c = (10.0 * ARCSEC_RAD).powi(2);
         Self {
@@ -222,6 +229,8 @@ impl SensorModel {
             telescope_sigma_rad: 0.5 * ARCSEC_RAD,
             guide_star_n: guide_star_n.normalize(),
             gyro_integrating: false,
+            inertia_moment_sigma: 0.0,
+            inertia_axis_sigma_rad: 0.0,
         }
     }
 }

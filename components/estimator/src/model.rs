@@ -2,12 +2,21 @@
 //!
 //! δθ̇ = −[ω×]δθ + δω
 //! δω̇ = J⁻¹([(Jω)×] − [ω×]J) δω + J⁻¹ δτ + w_ω
-//! δḃ = w_b,  δτ̇ = δτ̇-state + w_τ,  δτ̈ = w_τ̇
+//! δḃ = w_b,  δτ̇ = δτ̇-state + w_τ,  δτ̈ = w_τ̇,  ξ̇ = 0
+//!
+//! The inertia-knowledge states ξ (module `inertia`) enter the rate only
+//! through the command, δω̇ += J⁻¹ M(u) ξ; that column depends on the
+//! command, not on the body rate, and is added per period by the filter
+//! (`Mekf::propagate`), so F here carries ξ as constants.
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-/// Error-state dimension.
-pub const N: usize = 15;
+/// Error-state dimension: [δθ, δω, δb, δτ, δτ̇] (15) and the six
+/// inertia-knowledge states ξ.
+pub const N: usize = 21;
+
+/// First index of the inertia-knowledge states ξ in the error state.
+pub const XI: usize = 15;
 
 /// Continuous error dynamics F and process noise spectral density Q_c at
 /// body rate `omega`.
@@ -26,7 +35,7 @@ pub fn error_dynamics(
     f.fixed_view_mut::<3, 3>(3, 9).copy_from(inertia_inv);
     f.fixed_view_mut::<3, 3>(9, 12).copy_from(&Matrix3::identity());
     let mut qc = SMatrix::<f64, N, N>::zeros();
-    // Blocks: θ (no direct noise), ω, b, τ, τ̇.
+    // Blocks: θ (no direct noise), ω, b, τ, τ̇; ξ has none.
     for (block, q) in q_diag.iter().enumerate() {
         for i in 0..3 {
             qc[(3 * block + i, 3 * block + i)] = *q;

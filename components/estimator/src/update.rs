@@ -8,7 +8,8 @@
 //! distance, and committed only when it passes its gate (see `gate`).
 
 use crate::filter::StateEstimate;
-use crate::model::N;
+use crate::inertia::N_INERTIA;
+use crate::model::{N, XI};
 use finepoint_plant::frames::attitude_error_rad;
 use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
 
@@ -45,21 +46,28 @@ impl Row {
     /// Integrating gyro: ω̃ = mean of ω over [t − T, t] + b + v. The
     /// prediction is the propagated trajectory's mean rate `mean_b`; with
     /// τ(t − s) = τ − s τ̇, δω(t − s) = δω − J⁻¹(s δτ − s²/2 δτ̇), so the mean
-    /// error is δω − (T/2) J⁻¹ δτ + (T²/6) J⁻¹ δτ̇ (+ δb).
+    /// error is δω − (T/2) J⁻¹ δτ + (T²/6) J⁻¹ δτ̇ (+ δb); the command's
+    /// torque error M(ū) ξ (`torque_jacobian`, the period's mean M) enters
+    /// as δτ does, −(T/2) J⁻¹ M(ū) ξ.
     pub fn gyro_mean(
         x: &StateEstimate,
         w: &Vector3<f64>,
         var: f64,
         mean_b: &Vector3<f64>,
         inertia_inv: &Matrix3<f64>,
+        torque_jacobian: &SMatrix<f64, 3, N_INERTIA>,
         period_s: f64,
     ) -> Self {
+        let j_inv_m = inertia_inv * torque_jacobian;
         let res = w - (mean_b + x.gyro_bias_rad_s);
         let h = [0, 1, 2].map(|i| {
             let mut row = unit_row(&[3 + i, 6 + i]);
             for k in 0..3 {
                 row[9 + k] = -0.5 * period_s * inertia_inv[(i, k)];
                 row[12 + k] = period_s * period_s / 6.0 * inertia_inv[(i, k)];
+            }
+            for k in 0..N_INERTIA {
+                row[XI + k] = -0.5 * period_s * j_inv_m[(i, k)];
             }
             row
         });

@@ -195,7 +195,7 @@ impl Deterministic for SensorSample {
 /// The estimator's state estimate at t_k (estimator → controller, scheduler).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::Estimate::v3")]
+#[type_name("finepoint::Estimate::v4")]
 pub struct Estimate {
     /// Control tick k.
     pub tick: u64,
@@ -233,6 +233,12 @@ pub struct Estimate {
     pub wheel_count: u32,
     /// 1 when `magnetic_field_b_t` holds a magnetometer sample, else 0.
     pub magnetic_field_valid: u32,
+    /// The estimated torque effectiveness E, row-major 3 × 3: the body
+    /// responds to a commanded torque u as the flight model's inertia would
+    /// to E·u (the identity when the filter believes its inertia exact). A
+    /// controller that wants the flight model's response to u_des commands
+    /// E⁻¹·u_des.
+    pub torque_effectiveness: [f64; 9],
     /// Error-state covariance, row-major 15 × 15, over [δθ, δω, δb, δτ, δτ̇].
     pub covariance: [f64; ERROR_STATES * ERROR_STATES],
     /// Estimator compute time for this tick, ns (timing only).
@@ -260,6 +266,7 @@ impl Default for Estimate {
             magnetic_field_b_t: [0.0; 3],
             wheel_count: 0,
             magnetic_field_valid: 0,
+            torque_effectiveness: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
             covariance: [0.0; ERROR_STATES * ERROR_STATES],
             compute_ns: 0,
             received_mono_ns: 0,
@@ -284,6 +291,7 @@ impl Deterministic for Estimate {
         field("magnetic_field_b_t", FieldKind::F64, 3),
         field("wheel_count", FieldKind::U32, 1),
         field("magnetic_field_valid", FieldKind::U32, 1),
+        field("torque_effectiveness", FieldKind::F64, 9),
         field("covariance", FieldKind::F64, ERROR_STATES * ERROR_STATES),
     ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
@@ -301,6 +309,7 @@ impl Deterministic for Estimate {
         put_f64s(out, &self.magnetic_field_b_t);
         out.extend_from_slice(&self.wheel_count.to_le_bytes());
         out.extend_from_slice(&self.magnetic_field_valid.to_le_bytes());
+        put_f64s(out, &self.torque_effectiveness);
         put_f64s(out, &self.covariance);
     }
 }

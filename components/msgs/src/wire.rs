@@ -23,7 +23,7 @@ wire_layout!(SensorSample, "finepoint::SensorSample::v3", {
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
-wire_layout!(Estimate, "finepoint::Estimate::v3", {
+wire_layout!(Estimate, "finepoint::Estimate::v4", {
     tick: u64, "-", "tick k of the SensorSample answered; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     valid: u32, "-", "1 = filter initialised";
@@ -38,6 +38,7 @@ wire_layout!(Estimate, "finepoint::Estimate::v3", {
     magnetic_field_b_t: [f64; 3], "T", "geomagnetic field, body frame (magnetometer)";
     wheel_count: u32, "-", "reaction wheels (0 = ideal torquer)";
     magnetic_field_valid: u32, "-", "1 = magnetic_field_b_t holds a sample";
+    torque_effectiveness: [f64; 9], "-", "3×3 row-major E: the body responds to command u as the flight model to E·u";
     covariance: [f64; ERROR_STATES * ERROR_STATES], "mixed", "15×15 row-major over [δθ, δω, δb, δτ, δτ̇]";
     compute_ns: u64, "ns", "timing: estimator compute time";
     received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";

@@ -20,7 +20,7 @@ use finepoint_controller::wheels::WheelCommander;
 use finepoint_controller::{ControlInput, ControllerKind, Lqr, Mpc, MpcError, MpcStatus, PointingModel};
 use finepoint_msgs::{status, Command, Estimate};
 use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
-use nalgebra::SMatrix;
+use nalgebra::{Matrix3, SMatrix};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::time::Instant;
 
@@ -40,6 +40,8 @@ pub struct ControllerNode {
     delay_every: u64,
     /// Allocation and momentum dumping (reaction wheels only).
     wheels: Option<WheelCommander>,
+    /// The law's per-axis torque limit, N·m.
+    limit_nm: f64,
 }
 
 impl ControllerNode {
@@ -67,6 +69,7 @@ impl ControllerNode {
             delay: std::time::Duration::from_secs_f64(scn.timing.controller_delay_s),
             delay_every: scn.timing.controller_delay_every,
             wheels,
+            limit_nm: cfg.torque_limit_nm,
         })
     }
 
@@ -106,6 +109,20 @@ impl ControllerNode {
             omega_b_rad_s: x.fixed_rows::<3>(3).into_owned(),
             torque_hat_b_nm: inp.torque_hat_b_nm + inp.torque_rate_hat_b_nm_s * d,
             torque_rate_hat_b_nm_s: inp.torque_rate_hat_b_nm_s,
+        }
+    }
+
+    /// The command that makes the body respond as the law's model expects:
+    /// E⁻¹·u with E the estimate's torque effectiveness, clamped to the
+    /// law's torque limit (unchanged when E is the identity or singular).
+    fn compensate_effectiveness(&self, e: &Estimate, u: Vector3<f64>) -> Vector3<f64> {
+        let eff = Matrix3::from_row_slice(&e.torque_effectiveness);
+        if eff == Matrix3::identity() {
+            return u;
+        }
+        match eff.try_inverse() {
+            Some(inv) => (inv * u).map(|v| v.clamp(-self.limit_nm, self.limit_nm)),
+            None => u,
         }
     }
 
@@ -157,6 +174,7 @@ impl ControllerNode {
                 u
             }
         };
+        let torque = self.compensate_effectiveness(e, torque);
         cmd.torque_b_nm = torque.into();
         if let Some(w) = self.wheels.as_ref().filter(|_| e.wheel_count > 0) {
             let field = Vector3::from(e.magnetic_field_b_t);

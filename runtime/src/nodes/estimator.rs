@@ -31,6 +31,8 @@ fn sensor_model_of(scn: &Scenario, flight: &FlightModel) -> Result<SensorModel, 
         telescope_sigma_rad: tel.sigma_rad(),
         guide_star_n: scn.target.direction_n(),
         gyro_integrating: scn.gyro.integrating,
+        inertia_moment_sigma: scn.flight_model.inertia_uncertainty_pct / 100.0,
+        inertia_axis_sigma_rad: scn.flight_model.inertia_uncertainty_deg.to_radians(),
     })
 }
 
@@ -102,9 +104,16 @@ impl EstimatorNode {
             },
         };
         let x = *self.mekf.step(&m)?;
+        if std::env::var_os("FP_DEBUG").is_some() && s.tick % 100 == 99 { let p = self.mekf.covariance(); eprintln!("DBG tick {} xi {:?} sd {:?}", s.tick, x.inertia_error.as_slice().iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>(), (15..21).map(|i| format!("{:.3}", p[(i,i)].sqrt())).collect::<Vec<_>>()); }
         let flags = self.mekf.last_rejected();
         out.rejected =
             if flags.telescope { rejected::TELESCOPE } else { 0 } | if flags.star_tracker { rejected::STAR_TRACKER } else { 0 };
+        let e = self.mekf.torque_effectiveness();
+        for i in 0..3 {
+            for j in 0..3 {
+                out.torque_effectiveness[3 * i + j] = e[(i, j)];
+            }
+        }
         let p = self.mekf.covariance();
         for i in 0..15 {
             for j in 0..15 {

@@ -52,7 +52,7 @@ pub mod streams {
 }
 
 /// What a scenario says about the flight software's model.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FlightModelConfig {
     /// The inertia the flight software believes, body frame, kg·m², row by
@@ -71,7 +71,38 @@ pub struct FlightModelConfig {
     pub star_tracker_misalignment_arcsec: f64,
     /// Angle of the telescope's unknown mounting error, arcsec (default 0).
     pub telescope_misalignment_arcsec: f64,
+    /// What the designers believe of their inertia: the 1σ error of each
+    /// principal moment of the flight model's inertia, % (default 10). The
+    /// estimator carries it as states with this prior (the estimator's
+    /// `inertia` module); it is a belief, never the truth, and is not drawn.
+    pub inertia_uncertainty_pct: f64,
+    /// The believed 1σ rotation of the flight model's principal frame, per
+    /// axis, degrees (default 10): the products of inertia the designers do
+    /// not know.
+    pub inertia_uncertainty_deg: f64,
 }
+
+impl Default for FlightModelConfig {
+    fn default() -> Self {
+        Self {
+            inertia_kg_m2: None,
+            torque_limit_nm: None,
+            inertia_error_pct: 0.0,
+            inertia_error_deg: 0.0,
+            star_tracker_misalignment_arcsec: 0.0,
+            telescope_misalignment_arcsec: 0.0,
+            inertia_uncertainty_pct: DEFAULT_INERTIA_UNCERTAINTY_PCT,
+            inertia_uncertainty_deg: DEFAULT_INERTIA_UNCERTAINTY_DEG,
+        }
+    }
+}
+
+/// Default of `inertia_uncertainty_pct`: the campaigns' default dispersion
+/// of the true principal moments (PHYSICS: 10 %).
+pub const DEFAULT_INERTIA_UNCERTAINTY_PCT: f64 = 10.0;
+/// Default of `inertia_uncertainty_deg`: the campaigns' default dispersion
+/// of the true principal axes (10°).
+pub const DEFAULT_INERTIA_UNCERTAINTY_DEG: f64 = 10.0;
 
 /// The flight model resolved for one run: what the flight side is built from.
 #[derive(Debug, Clone, PartialEq)]
@@ -134,6 +165,8 @@ impl FlightModelConfig {
         in_range("inertia_error_deg", self.inertia_error_deg, 0.0, 90.0)?;
         in_range("star_tracker_misalignment_arcsec", self.star_tracker_misalignment_arcsec, 0.0, 36_000.0)?;
         in_range("telescope_misalignment_arcsec", self.telescope_misalignment_arcsec, 0.0, 3_600.0)?;
+        in_range("inertia_uncertainty_pct", self.inertia_uncertainty_pct, 0.0, 50.0)?;
+        in_range("inertia_uncertainty_deg", self.inertia_uncertainty_deg, 0.0, 45.0)?;
         Ok(())
     }
 }

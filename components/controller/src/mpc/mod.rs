@@ -18,7 +18,6 @@ use crate::dare::DareError;
 use crate::lqr::{ControlInput, Lqr};
 use crate::model::PointingModel;
 use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus};
-use finepoint_plant::constants::ARCSEC_RAD;
 use nalgebra::{SMatrix, Vector3};
 
 /// Why an MPC could not be built.
@@ -201,14 +200,7 @@ impl Mpc {
     pub fn new(model: &PointingModel, cfg: &ControllerConfig) -> Result<Self, MpcError> {
         cfg.validate().map_err(|e| e.under("controller"))?;
         let lqr = Lqr::new(model, cfg)?;
-        let s_x = SMatrix::<f64, 6, 1>::from_column_slice(&[
-            cfg.attitude_ref_arcsec * ARCSEC_RAD,
-            cfg.attitude_ref_arcsec * ARCSEC_RAD,
-            cfg.attitude_ref_arcsec * ARCSEC_RAD,
-            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
-            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
-            cfg.rate_ref_arcsec_s * ARCSEC_RAD,
-        ]);
+        let s_x = cfg.state_refs();
         let layout = QpLayout::new(model, cfg.horizon, &cfg.q(), &cfg.r(), &lqr.p, cfg.torque_ref_nm, s_x)?;
         let mut b = vec![0.0; layout.a.m];
         layout.fill_b(&mut b, &SMatrix::zeros(), |_| Vector3::zeros(), cfg.torque_limit_nm);

@@ -1,17 +1,21 @@
-//! The MEKF state, its propagation and its initialisation.
+//! The MEKF state, its initialisation and its measurement step; the
+//! propagation is in `propagate`.
+
+mod propagate;
 
 use crate::acquisition::reset_line_of_sight;
 use crate::config::{MekfConfig, SensorModel};
 use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
+use crate::inertia::{InertiaKnowledge, N_INERTIA};
 use crate::input::TorqueInput;
 use crate::jump::{jump_covariance, smallest_jump_scale};
-use crate::model::{constant_acceleration_noise, N};
+use crate::model::{N, XI};
 use crate::transition::Transition;
 use crate::update::{fuse_gated, Fused, Row};
-use finepoint_plant::attitude::{AttitudeState, RigidBody};
+use finepoint_plant::attitude::RigidBody;
 use finepoint_plant::validate::{positive, ConfigError};
-use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 
 /// One tick's measurements; `None` means "not available this tick".
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +45,9 @@ pub struct StateEstimate {
     pub torque_b_nm: Vector3<f64>,
     /// External torque rate, N·m/s.
     pub torque_rate_b_nm_s: Vector3<f64>,
+    /// Inertia-knowledge error ξ = [ε₁, ε₂, ε₃ (fractions of the principal
+    /// moments), φ (rad, rotation of the principal frame)], module `inertia`.
+    pub inertia_error: SVector<f64, N_INERTIA>,
 }
 
 /// The filter.
@@ -77,6 +84,11 @@ pub struct Mekf {
     /// Covariance of the gate's largest disturbance jump, a step of
     /// `disturbance_jump_nm` two periods old (`jump`); zero when off.
     jump_cov: SMatrix<f64, N, N>,
+    /// The stated inertia uncertainty and the command's torque error per ξ.
+    inertia: InertiaKnowledge,
+    /// M(ū) of the last propagated period's mean command (the integrating
+    /// gyro's row).
+    mean_torque_jacobian: SMatrix<f64, 3, N_INERTIA>,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -105,7 +117,9 @@ impl Mekf {
             gyro_bias_rad_s: Vector3::zeros(),
             torque_b_nm: Vector3::zeros(),
             torque_rate_b_nm_s: Vector3::zeros(),
+            inertia_error: SVector::zeros(),
         };
+        let inertia = InertiaKnowledge::new(&model.inertia_b_kg_m2, model.inertia_moment_sigma, model.inertia_axis_sigma_rad);
         // The probabilities are validated, so the quantiles exist.
         let gates = GateThresholds {
             star_tracker_d2: chi_square_threshold(3, cfg.star_tracker_gate_probability).expect("validated probability"),
@@ -142,6 +156,8 @@ impl Mekf {
             acquisition_resets: 0,
             acquisition_step: None,
             jump_cov,
+            inertia,
+            mean_torque_jacobian: SMatrix::zeros(),
         })
     }
 
@@ -194,6 +210,13 @@ impl Mekf {
         &self.p
     }
 
+    /// The torque effectiveness of the current inertia-knowledge estimate
+    /// (module `inertia`): the body responds to command u as the flight
+    /// model's inertia would to E u.
+    pub fn torque_effectiveness(&self) -> Matrix3<f64> {
+        self.inertia.effectiveness(&self.x.inertia_error)
+    }
+
     /// The sensor model the filter assumes.
     pub fn model(&self) -> &SensorModel {
         &self.model
@@ -222,54 +245,12 @@ impl Mekf {
             p[(9 + i, 9 + i)] = self.cfg.initial_torque_sigma_nm.powi(2);
             p[(12 + i, 12 + i)] = self.cfg.initial_torque_rate_sigma_nm_s.powi(2);
         }
+        for (i, s) in self.inertia.sigma().iter().enumerate() {
+            p[(XI + i, XI + i)] = s * s;
+        }
         self.p = p;
         self.initialised = true;
         true
-    }
-
-    /// Propagate the nominal state over one period with the commanded torque
-    /// (in its two stretches, the configured RK4 sub-steps shared between
-    /// them), and the covariance, which does not depend on the command.
-    fn propagate(&mut self, input: &TorqueInput) {
-        let (phi, qd) = self.transition.at(&self.x.omega_b_rad_s);
-        let mut s = AttitudeState { q_bn: self.x.q_bn, omega_b_rad_s: self.x.omega_b_rad_s };
-        let star_b = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&self.model.guide_star_n);
-        // Trapezoidal mean of the star direction over the period (the exposure).
-        let mut exposure = Vector3::zeros();
-        let mut rate_mean = Vector3::zeros();
-        for seg in input.segments(self.dt_s, self.cfg.propagation_substeps as usize) {
-            let h = seg.duration_s / seg.substeps.max(1) as f64;
-            for i in 0..seg.substeps {
-                // The external-torque ramp evaluated at the sub-step's midpoint.
-                let t_mid = seg.start_s + (i as f64 + 0.5) * h;
-                let tau = seg.torque_b_nm + self.x.torque_b_nm + self.x.torque_rate_b_nm_s * t_mid;
-                let before = star_b(&s.q_bn);
-                let rate_before = s.omega_b_rad_s;
-                s = self.body.step(&s, &tau, h);
-                exposure += (0.5 * h / self.dt_s) * (before + star_b(&s.q_bn));
-                rate_mean += (0.5 * h / self.dt_s) * (rate_before + s.omega_b_rad_s);
-            }
-        }
-        self.exposure_mean_b = Some(exposure);
-        self.rate_mean_b = Some(rate_mean);
-        self.x.q_bn = s.q_bn;
-        self.x.omega_b_rad_s = s.omega_b_rad_s;
-        self.x.torque_b_nm += self.x.torque_rate_b_nm_s * self.dt_s;
-        self.p = phi * self.p * phi.transpose() + qd + self.command_model_noise(input);
-        self.p = 0.5 * (self.p + self.p.transpose());
-    }
-
-    /// Process noise of the commanded torque's model error
-    /// (`torque_model_uncertainty_pct` of |J⁻¹ū| on every axis).
-    fn command_model_noise(&self, input: &TorqueInput) -> SMatrix<f64, N, N> {
-        let pct = self.cfg.torque_model_uncertainty_pct;
-        if pct == 0.0 {
-            return SMatrix::zeros();
-        }
-        let w = (input.switch_s / self.dt_s).clamp(0.0, 1.0);
-        let mean_b_nm = input.previous_b_nm * w + input.current_b_nm * (1.0 - w);
-        let a = (self.inertia_inv * mean_b_nm).norm() * pct / 100.0;
-        constant_acceleration_noise(&Vector3::repeat(a), self.dt_s)
     }
 
     /// One filter step: propagate from the previous tick (unless this is the
@@ -293,7 +274,15 @@ impl Mekf {
             self.propagate(&m.commanded_torque);
             if let Some(w) = m.gyro_rad_s {
                 let row = match (self.model.gyro_integrating, self.rate_mean_b) {
-                    (true, Some(mean)) => Row::gyro_mean(&self.x, &w, self.gyro_var(), &mean, &self.inertia_inv, self.dt_s),
+                    (true, Some(mean)) => Row::gyro_mean(
+                        &self.x,
+                        &w,
+                        self.gyro_var(),
+                        &mean,
+                        &self.inertia_inv,
+                        &self.mean_torque_jacobian,
+                        self.dt_s,
+                    ),
                     _ => Row::gyro(&self.x, &w, self.gyro_var()),
                 };
                 rows[0] = Some((Source::Gyro, row));
@@ -408,5 +397,6 @@ impl Mekf {
         self.x.gyro_bias_rad_s += Vector3::new(dx[6], dx[7], dx[8]);
         self.x.torque_b_nm += Vector3::new(dx[9], dx[10], dx[11]);
         self.x.torque_rate_b_nm_s += Vector3::new(dx[12], dx[13], dx[14]);
+        self.x.inertia_error += dx.fixed_view::<N_INERTIA, 1>(XI, 0);
     }
 }

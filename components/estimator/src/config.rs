@@ -213,6 +213,9 @@ pub struct SensorModel {
     /// The stated 1σ rotation of the principal frame of
     /// `inertia_b_kg_m2`, per axis, rad.
     pub inertia_axis_sigma_rad: f64,
+    /// The stated 1σ per axis of the star tracker's alignment relative to
+    /// the telescope, rad (the filter estimates it; 0: believed exact).
+    pub star_tracker_alignment_sigma_rad: f64,
 }
 
 impl SensorModel {
@@ -231,6 +234,7 @@ impl SensorModel {
             gyro_integrating: false,
             inertia_moment_sigma: 0.0,
             inertia_axis_sigma_rad: 0.0,
+            star_tracker_alignment_sigma_rad: 0.0,
         }
     }
 }

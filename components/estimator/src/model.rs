@@ -2,7 +2,7 @@
 //!
 //! δθ̇ = −[ω×]δθ + δω
 //! δω̇ = J⁻¹([(Jω)×] − [ω×]J) δω + J⁻¹ δτ + w_ω
-//! δḃ = w_b,  δτ̇ = δτ̇-state + w_τ,  δτ̈ = w_τ̇,  ξ̇ = 0
+//! δḃ = w_b,  δτ̇ = δτ̇-state + w_τ,  δτ̈ = w_τ̇,  ξ̇ = 0,  δṁ = 0
 //!
 //! The inertia-knowledge states ξ (module `inertia`) enter the rate only
 //! through the command, δω̇ += J⁻¹ M(u) ξ; that column depends on the
@@ -11,12 +11,17 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-/// Error-state dimension: [δθ, δω, δb, δτ, δτ̇] (15) and the six
-/// inertia-knowledge states ξ.
-pub const N: usize = 21;
+/// Error-state dimension: [δθ, δω, δb, δτ, δτ̇] (15), the six
+/// inertia-knowledge states ξ and the star tracker's alignment δm (3).
+pub const N: usize = 24;
 
 /// First index of the inertia-knowledge states ξ in the error state.
 pub const XI: usize = 15;
+
+/// First index of the star-tracker alignment error δm: the rotation of the
+/// star tracker's true frame from the one the filter believes, relative to
+/// the telescope (a constant; module `update`, `Row::star_tracker`).
+pub const ALIGN: usize = 21;
 
 /// Continuous error dynamics F and process noise spectral density Q_c at
 /// body rate `omega`.

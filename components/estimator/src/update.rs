@@ -8,8 +8,8 @@
 //! distance, and committed only when it passes its gate (see `gate`).
 
 use crate::filter::StateEstimate;
-use crate::inertia::N_INERTIA;
-use crate::model::{N, XI};
+use crate::means::PeriodMeans;
+use crate::model::{ALIGN, N};
 use finepoint_plant::frames::attitude_error_rad;
 use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
 
@@ -44,69 +44,57 @@ impl Row {
     }
 
     /// Integrating gyro: ω̃ = mean of ω over [t − T, t] + b + v. The
-    /// prediction is the propagated trajectory's mean rate `mean_b`; with
-    /// τ(t − s) = τ − s τ̇, δω(t − s) = δω − J⁻¹(s δτ − s²/2 δτ̇), so the mean
-    /// error is δω − (T/2) J⁻¹ δτ + (T²/6) J⁻¹ δτ̇ (+ δb); the command's
-    /// torque error M(ū) ξ (`torque_jacobian`, the period's mean M) enters
-    /// as δτ does, −(T/2) J⁻¹ M(ū) ξ.
-    pub fn gyro_mean(
-        x: &StateEstimate,
-        w: &Vector3<f64>,
-        var: f64,
-        mean_b: &Vector3<f64>,
-        inertia_inv: &Matrix3<f64>,
-        torque_jacobian: &SMatrix<f64, 3, N_INERTIA>,
-        period_s: f64,
-    ) -> Self {
-        let j_inv_m = inertia_inv * torque_jacobian;
-        let res = w - (mean_b + x.gyro_bias_rad_s);
+    /// prediction is the propagated trajectory's mean rate; its error is
+    /// `means.rate_jacobian` δx (module `means`) plus δb.
+    pub fn gyro_mean(x: &StateEstimate, w: &Vector3<f64>, var: f64, means: &PeriodMeans) -> Self {
+        let res = w - (means.rate_b_rad_s + x.gyro_bias_rad_s);
         let h = [0, 1, 2].map(|i| {
-            let mut row = unit_row(&[3 + i, 6 + i]);
-            for k in 0..3 {
-                row[9 + k] = -0.5 * period_s * inertia_inv[(i, k)];
-                row[12 + k] = period_s * period_s / 6.0 * inertia_inv[(i, k)];
-            }
-            for k in 0..N_INERTIA {
-                row[XI + k] = -0.5 * period_s * j_inv_m[(i, k)];
-            }
+            let mut row = means.rate_jacobian.row(i).into_owned();
+            row[6 + i] += 1.0;
             row
         });
         Self { len: 3, residual: res.into(), h, r: Matrix3::identity() * var }
     }
 
-    /// Star tracker: q̃ = q ⊗ δq(v); residual is the rotation vector of q̂* ⊗ q̃.
+    /// Star tracker: q̃ = q ⊗ M ⊗ δq(v), M its alignment relative to the
+    /// telescope-defined body frame; the residual is the rotation vector of
+    /// (q̂ ⊗ M̂)* ⊗ q̃. With q = q̂ ⊗ δq(δθ) and M = M̂ ⊗ δq(δm) it is
+    /// R(M̂)ᵀ δθ + δm + v.
     pub fn star_tracker(x: &StateEstimate, q: &UnitQuaternion<f64>, cov_b: &Matrix3<f64>) -> Self {
-        let res = attitude_error_rad(&x.q_bn, q);
-        Self { len: 3, residual: res.into(), h: [0, 1, 2].map(|i| unit_row(&[i])), r: *cov_b }
+        let res = attitude_error_rad(&(x.q_bn * x.star_tracker_alignment), q);
+        let rt = x.star_tracker_alignment.to_rotation_matrix().into_inner().transpose();
+        let h = [0, 1, 2].map(|i| {
+            let mut row = unit_row(&[ALIGN + i]);
+            for j in 0..3 {
+                row[j] = rt[(i, j)];
+            }
+            row
+        });
+        Self { len: 3, residual: res.into(), h, r: *cov_b }
     }
 
     /// Telescope: the two line-of-sight angles of the guide star.
-    /// With q = q̂ ⊗ δq(δθ), s_b ≈ ŝ_b + [ŝ_b×] δθ. With `exposure` =
-    /// (s̄_b, T) the sample is the mean line of sight over [t − T, t]: the
-    /// prediction uses the mean predicted direction s̄_b, and since
-    /// δθ(t − τ) ≈ δθ − τ δω the exposure's mean error is δθ − (T/2) δω.
-    pub fn telescope(
-        x: &StateEstimate,
-        star_n: &Vector3<f64>,
-        los: [f64; 2],
-        sigma_rad: f64,
-        exposure: Option<(Vector3<f64>, f64)>,
-    ) -> Self {
-        let (s, half_t) = match exposure {
-            Some((s_mean_b, t_s)) => (s_mean_b, 0.5 * t_s),
-            None => (x.q_bn.inverse_transform_vector(star_n), 0.0),
-        };
+    /// With q = q̂ ⊗ δq(δθ), s_b ≈ ŝ_b + [ŝ_b×] δθ. With `means` (after a
+    /// propagation) the sample is the mean line of sight over the exposure
+    /// [t − T, t]: the prediction uses the mean predicted direction and the
+    /// mean attitude error is `means.angle_jacobian` δx (module `means`);
+    /// before the first propagation the sample is instantaneous.
+    pub fn telescope(x: &StateEstimate, star_n: &Vector3<f64>, los: [f64; 2], sigma_rad: f64, means: Option<&PeriodMeans>) -> Self {
+        let s = means.map_or_else(|| x.q_bn.inverse_transform_vector(star_n), |m| m.star_b);
         let pred = [s.y.atan2(s.x), s.z.atan2(s.x)];
         let dxy = s.x * s.x + s.y * s.y;
         let dxz = s.x * s.x + s.z * s.z;
         let d_los = SMatrix::<f64, 2, 3>::new(-s.y / dxy, s.x / dxy, 0.0, -s.z / dxz, 0.0, s.x / dxz);
         let h_theta = d_los * s.cross_matrix();
+        let mut angle = SMatrix::<f64, 3, N>::zeros();
+        match means {
+            Some(m) => angle = m.angle_jacobian,
+            None => angle.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity()),
+        }
+        let hx = h_theta * angle;
         let mut h = [SMatrix::<f64, 1, N>::zeros(); 3];
         for (i, row) in h.iter_mut().take(2).enumerate() {
-            for j in 0..3 {
-                row[j] = h_theta[(i, j)];
-                row[3 + j] = -half_t * h_theta[(i, j)];
-            }
+            *row = hx.row(i).into_owned();
         }
         let mut r = Matrix3::identity();
         r[(0, 0)] = sigma_rad * sigma_rad;

@@ -6,6 +6,7 @@
 use crate::scenario::{FlightModel, Scenario};
 use finepoint_estimator::{EstimatorError, Measurements, Mekf, SensorModel, TorqueInput};
 use finepoint_msgs::{rejected, Estimate, SensorSample};
+use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::frames::{quat_from_wxyz, quat_to_wxyz};
 use finepoint_plant::validate::ConfigError;
 use finepoint_sensors::gyro::Gyro;
@@ -33,6 +34,7 @@ fn sensor_model_of(scn: &Scenario, flight: &FlightModel) -> Result<SensorModel, 
         gyro_integrating: scn.gyro.integrating,
         inertia_moment_sigma: scn.flight_model.inertia_uncertainty_pct / 100.0,
         inertia_axis_sigma_rad: scn.flight_model.inertia_uncertainty_deg.to_radians(),
+        star_tracker_alignment_sigma_rad: scn.flight_model.star_tracker_alignment_sigma_arcsec * ARCSEC_RAD,
     })
 }
 
@@ -104,7 +106,7 @@ impl EstimatorNode {
             },
         };
         let x = *self.mekf.step(&m)?;
-        if std::env::var_os("FP_DEBUG").is_some() && s.tick % 100 == 99 { let p = self.mekf.covariance(); eprintln!("DBG tick {} xi {:?} sd {:?}", s.tick, x.inertia_error.as_slice().iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>(), (15..21).map(|i| format!("{:.3}", p[(i,i)].sqrt())).collect::<Vec<_>>()); }
+        if std::env::var_os("FP_DEBUG").is_some() && (s.tick < 25 || s.tick % 100 == 99) { let p = self.mekf.covariance(); eprintln!("DBG tick {} xi {:?} sd {:?}", s.tick, x.inertia_error.as_slice().iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>(), (15..21).map(|i| format!("{:.3}", p[(i,i)].sqrt())).collect::<Vec<_>>()); }
         let flags = self.mekf.last_rejected();
         out.rejected =
             if flags.telescope { rejected::TELESCOPE } else { 0 } | if flags.star_tracker { rejected::STAR_TRACKER } else { 0 };

@@ -209,10 +209,11 @@ impl PlantSim {
         (q_bn * self.telescope_mount).inverse_transform_vector(&self.star_n)
     }
 
-    /// True line-of-sight error of the +x boresight, squared, rad².
+    /// True line-of-sight error of the telescope's true boresight (+x of
+    /// its mounted frame), squared, rad².
     fn los_err_sq(&self, q_bn: &UnitQuaternion<f64>) -> f64 {
-        let s_b = q_bn.inverse_transform_vector(&self.star_n);
-        s_b.y.hypot(s_b.z).atan2(s_b.x).powi(2)
+        let s_t = self.star_in_telescope(q_bn);
+        s_t.y.hypot(s_t.z).atan2(s_t.x).powi(2)
     }
 
     /// Sample every sensor at the current instant; returns the message and the truth.

@@ -1,4 +1,11 @@
 //! Per-tick pointing and knowledge metrics from truth and estimate.
+//!
+//! The guide star is imaged on the science focal plane, so the science line
+//! of sight is the telescope's true boresight, wherever its mount puts it:
+//! the pointing and attitude errors are those of the telescope's true frame
+//! (q_bn ⊗ mount), and so is the knowledge error — the frame the fine
+//! sensor ties the flight side's attitude to. With a perfect mount this is
+//! the body frame.
 
 use crate::scheduler::TickRecord;
 use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
@@ -8,15 +15,15 @@ use nalgebra::{SMatrix, UnitQuaternion, Vector3};
 /// Metrics of one tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TickMetrics {
-    /// True attitude error relative to the target, body frame, rad.
+    /// True attitude error of the telescope frame relative to the target, rad.
     pub attitude_err_true_rad: Vector3<f64>,
     /// Estimated attitude error relative to the target, rad.
     pub attitude_err_est_rad: Vector3<f64>,
-    /// True line-of-sight error (boresight to target), rad.
+    /// True line-of-sight error (the telescope's true boresight to the target), rad.
     pub los_err_rad: f64,
     /// True line-of-sight angles [about z, about −y] of the target, rad.
     pub los_angles_rad: [f64; 2],
-    /// Knowledge error: true attitude relative to the estimate, body frame, rad.
+    /// Knowledge error: the telescope frame's true attitude relative to the estimate, rad.
     pub knowledge_err_rad: Vector3<f64>,
     /// Normalised estimation error squared over the 15 error states.
     pub nees: f64,
@@ -24,18 +31,21 @@ pub struct TickMetrics {
     pub nees_attitude: f64,
 }
 
-/// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for τ̇).
+/// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for
+/// τ̇; `telescope_mount` the telescope's true frame in the body frame).
 pub fn tick_metrics(
     r: &TickRecord,
     q_target: &UnitQuaternion<f64>,
     target_n: &Vector3<f64>,
+    telescope_mount: &UnitQuaternion<f64>,
     prev_disturbance: Option<Vector3<f64>>,
     dt_s: f64,
 ) -> TickMetrics {
     let q_est = quat_from_wxyz(r.estimate.q_bn);
-    let s_b = r.truth.q_bn.inverse_transform_vector(target_n);
+    let q_true = r.truth.q_bn * telescope_mount;
+    let s_b = q_true.inverse_transform_vector(target_n);
     let los_err_rad = (s_b.y.hypot(s_b.z)).atan2(s_b.x);
-    let dtheta = attitude_error_rad(&q_est, &r.truth.q_bn);
+    let dtheta = attitude_error_rad(&q_est, &q_true);
     let tau_rate = prev_disturbance.map(|p| (r.truth.disturbance_b_nm - p) / dt_s).unwrap_or_default();
     let est = &r.estimate;
     let blocks = [
@@ -54,7 +64,7 @@ pub fn tick_metrics(
     let pa = p.fixed_view::<3, 3>(0, 0).into_owned();
     let nees_attitude = pa.cholesky().map(|c| dtheta.dot(&c.solve(&dtheta))).unwrap_or(f64::NAN);
     TickMetrics {
-        attitude_err_true_rad: attitude_error_rad(q_target, &r.truth.q_bn),
+        attitude_err_true_rad: attitude_error_rad(q_target, &q_true),
         attitude_err_est_rad: attitude_error_rad(q_target, &q_est),
         los_err_rad,
         los_angles_rad: los_angles_rad(&s_b),

@@ -158,6 +158,7 @@ impl Settling {
 pub struct RunStats {
     q_target: UnitQuaternion<f64>,
     target_n: Vector3<f64>,
+    telescope_mount: UnitQuaternion<f64>,
     period_s: f64,
     actuator_limit_nm: f64,
     prev_disturbance_b_nm: Option<Vector3<f64>>,
@@ -206,6 +207,7 @@ impl RunStats {
         Self {
             q_target: scn.target.attitude(),
             target_n: scn.target.direction_n(),
+            telescope_mount: scn.sensor_mountings().telescope_misalignment,
             period_s: scn.clock.period_s,
             actuator_limit_nm: scn.actuator.torque_limit_nm,
             prev_disturbance_b_nm: None,
@@ -232,7 +234,7 @@ impl RunStats {
 
     /// Add one finished tick (in tick order); returns its metrics.
     pub fn push(&mut self, r: &TickRecord) -> TickMetrics {
-        let m = tick_metrics(r, &self.q_target, &self.target_n, self.prev_disturbance_b_nm, self.period_s);
+        let m = tick_metrics(r, &self.q_target, &self.target_n, &self.telescope_mount, self.prev_disturbance_b_nm, self.period_s);
         self.prev_disturbance_b_nm = Some(r.truth.disturbance_b_nm);
         self.ticks += 1;
         let t_ns = r.sample.t_ns;

@@ -80,6 +80,11 @@ pub struct FlightModelConfig {
     /// axis, degrees (default 10): the products of inertia the designers do
     /// not know.
     pub inertia_uncertainty_deg: f64,
+    /// The believed 1σ per axis of the star tracker's alignment relative to
+    /// the telescope, arcsec (default 30: "tens of arcseconds"). The
+    /// estimator carries the alignment as three states with this prior; a
+    /// belief, never the truth (`star_tracker_misalignment_arcsec`).
+    pub star_tracker_alignment_sigma_arcsec: f64,
 }
 
 impl Default for FlightModelConfig {
@@ -93,6 +98,7 @@ impl Default for FlightModelConfig {
             telescope_misalignment_arcsec: 0.0,
             inertia_uncertainty_pct: DEFAULT_INERTIA_UNCERTAINTY_PCT,
             inertia_uncertainty_deg: DEFAULT_INERTIA_UNCERTAINTY_DEG,
+            star_tracker_alignment_sigma_arcsec: 30.0,
         }
     }
 }
@@ -167,6 +173,7 @@ impl FlightModelConfig {
         in_range("telescope_misalignment_arcsec", self.telescope_misalignment_arcsec, 0.0, 3_600.0)?;
         in_range("inertia_uncertainty_pct", self.inertia_uncertainty_pct, 0.0, 50.0)?;
         in_range("inertia_uncertainty_deg", self.inertia_uncertainty_deg, 0.0, 45.0)?;
+        in_range("star_tracker_alignment_sigma_arcsec", self.star_tracker_alignment_sigma_arcsec, 0.0, 3_600.0)?;
         Ok(())
     }
 }

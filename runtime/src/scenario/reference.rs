@@ -159,6 +159,7 @@ pub const KEYS: &[KeyDoc] = &[
     k("flight_model.star_tracker_misalignment_arcsec", "″", "the star tracker's mounting error, unknown to the filter"),
     k("flight_model.telescope_misalignment_arcsec", "″", "the telescope's mounting error, unknown to the filter"),
     k("flight_model.inertia_uncertainty_pct", "%", "the designers' stated 1σ error of each principal moment: the estimator's prior on its inertia-knowledge states"),
+    k("flight_model.star_tracker_alignment_sigma_arcsec", "″", "the designers' stated 1σ per axis of the star tracker's alignment to the telescope: the estimator's prior on its alignment states"),
     k("flight_model.inertia_uncertainty_deg", "°", "the designers' stated 1σ rotation of the principal frame per axis (the unknown products of inertia)"),
     k("timing.deadline_fraction", "", "paced mode: the command is due this fraction of the period after release"),
     k("timing.compute_delay_s", "s", "simulated computational delay: a command takes effect this long after its tick"),

@@ -9,8 +9,9 @@ use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 use crate::inertia::{InertiaKnowledge, N_INERTIA};
 use crate::input::TorqueInput;
+use crate::means::PeriodMeans;
 use crate::jump::{jump_covariance, smallest_jump_scale};
-use crate::model::{N, XI};
+use crate::model::{ALIGN, N, XI};
 use crate::transition::Transition;
 use crate::update::{fuse_gated, Fused, Row};
 use finepoint_plant::attitude::RigidBody;
@@ -48,6 +49,9 @@ pub struct StateEstimate {
     /// Inertia-knowledge error ξ = [ε₁, ε₂, ε₃ (fractions of the principal
     /// moments), φ (rad, rotation of the principal frame)], module `inertia`.
     pub inertia_error: SVector<f64, N_INERTIA>,
+    /// The star tracker's alignment M̂ relative to the telescope-defined body
+    /// frame: the tracker measures q_bn ⊗ M (identity: mounted as believed).
+    pub star_tracker_alignment: UnitQuaternion<f64>,
 }
 
 /// The filter.
@@ -65,12 +69,9 @@ pub struct Mekf {
     gates: GateThresholds,
     rejections: Rejections,
     last_rejected: RejectedFlags,
-    /// Mean predicted guide-star direction (body frame) over the last
-    /// propagated period: what the telescope's exposure integrates.
-    exposure_mean_b: Option<Vector3<f64>>,
-    /// Mean predicted body rate over the last propagated period: what an
-    /// integrating gyro measures (`SensorModel::gyro_integrating`).
-    rate_mean_b: Option<Vector3<f64>>,
+    /// The last propagated period's mean star direction and rate, what the
+    /// telescope's exposure and an integrating gyro see (module `means`).
+    means: Option<PeriodMeans>,
     /// Consecutive rejections of [star tracker, telescope].
     consecutive_rejections: [u32; 2],
     /// Φ(ω̂) and Q_d(ω̂) of one period.
@@ -86,9 +87,6 @@ pub struct Mekf {
     jump_cov: SMatrix<f64, N, N>,
     /// The stated inertia uncertainty and the command's torque error per ξ.
     inertia: InertiaKnowledge,
-    /// M(ū) of the last propagated period's mean command (the integrating
-    /// gyro's row).
-    mean_torque_jacobian: SMatrix<f64, 3, N_INERTIA>,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -118,6 +116,7 @@ impl Mekf {
             torque_b_nm: Vector3::zeros(),
             torque_rate_b_nm_s: Vector3::zeros(),
             inertia_error: SVector::zeros(),
+            star_tracker_alignment: UnitQuaternion::identity(),
         };
         let inertia = InertiaKnowledge::new(&model.inertia_b_kg_m2, model.inertia_moment_sigma, model.inertia_axis_sigma_rad);
         // The probabilities are validated, so the quantiles exist.
@@ -148,8 +147,7 @@ impl Mekf {
             gates,
             rejections: Rejections::default(),
             last_rejected: RejectedFlags::default(),
-            exposure_mean_b: None,
-            rate_mean_b: None,
+            means: None,
             consecutive_rejections: [0; 2],
             transition,
             last_telescope_step: None,
@@ -157,7 +155,6 @@ impl Mekf {
             acquisition_step: None,
             jump_cov,
             inertia,
-            mean_torque_jacobian: SMatrix::zeros(),
         })
     }
 
@@ -248,6 +245,14 @@ impl Mekf {
         for (i, s) in self.inertia.sigma().iter().enumerate() {
             p[(XI + i, XI + i)] = s * s;
         }
+        // q̂ = q̃ = q ⊗ δq(δm + v): the attitude error carries the alignment's.
+        let sm2 = self.model.star_tracker_alignment_sigma_rad.powi(2);
+        for i in 0..3 {
+            p[(ALIGN + i, ALIGN + i)] = sm2;
+            p[(i, i)] += sm2;
+            p[(i, ALIGN + i)] = -sm2;
+            p[(ALIGN + i, i)] = -sm2;
+        }
         self.p = p;
         self.initialised = true;
         true
@@ -273,16 +278,8 @@ impl Mekf {
         } else {
             self.propagate(&m.commanded_torque);
             if let Some(w) = m.gyro_rad_s {
-                let row = match (self.model.gyro_integrating, self.rate_mean_b) {
-                    (true, Some(mean)) => Row::gyro_mean(
-                        &self.x,
-                        &w,
-                        self.gyro_var(),
-                        &mean,
-                        &self.inertia_inv,
-                        &self.mean_torque_jacobian,
-                        self.dt_s,
-                    ),
+                let row = match (self.model.gyro_integrating, &self.means) {
+                    (true, Some(means)) => Row::gyro_mean(&self.x, &w, self.gyro_var(), means),
                     _ => Row::gyro(&self.x, &w, self.gyro_var()),
                 };
                 rows[0] = Some((Source::Gyro, row));
@@ -296,8 +293,7 @@ impl Mekf {
             acquiring = self.acquiring();
             self.last_telescope_step = Some(step);
             // Before the first propagation the sample is instantaneous.
-            let exposure = self.exposure_mean_b.map(|s_b| (s_b, self.dt_s));
-            let row = Row::telescope(&self.x, &self.model.guide_star_n, los, self.model.telescope_sigma_rad, exposure);
+            let row = Row::telescope(&self.x, &self.model.guide_star_n, los, self.model.telescope_sigma_rad, self.means.as_ref());
             rows[2] = Some((Source::Telescope, row));
         }
         if rows.iter().flatten().any(|(_, r)| !finite(r.residuals())) {
@@ -398,5 +394,6 @@ impl Mekf {
         self.x.torque_b_nm += Vector3::new(dx[9], dx[10], dx[11]);
         self.x.torque_rate_b_nm_s += Vector3::new(dx[12], dx[13], dx[14]);
         self.x.inertia_error += dx.fixed_view::<N_INERTIA, 1>(XI, 0);
+        self.x.star_tracker_alignment *= UnitQuaternion::from_scaled_axis(Vector3::new(dx[ALIGN], dx[ALIGN + 1], dx[ALIGN + 2]));
     }
 }

@@ -5,6 +5,7 @@
 use super::Mekf;
 use crate::inertia::N_INERTIA;
 use crate::input::TorqueInput;
+use crate::means::MeansBuilder;
 use crate::model::{constant_acceleration_noise, N, XI};
 use finepoint_plant::attitude::AttitudeState;
 use nalgebra::{SMatrix, UnitQuaternion, Vector3};
@@ -22,9 +23,9 @@ impl Mekf {
         let mut exposure = Vector3::zeros();
         let mut rate_mean = Vector3::zeros();
         // ∂(δθ, δω)(T)/∂ξ in torque units (J⁻¹ applied below), and the
-        // period's mean M(u).
+        // means' ξ terms.
         let (mut d_theta, mut d_omega) = (SMatrix::<f64, 3, N_INERTIA>::zeros(), SMatrix::<f64, 3, N_INERTIA>::zeros());
-        let mut m_mean = SMatrix::<f64, 3, N_INERTIA>::zeros();
+        let mut means = MeansBuilder::new(self.dt_s);
         let t = self.dt_s;
         for seg in input.segments(self.dt_s, self.cfg.propagation_substeps as usize) {
             let m = self.inertia.torque_jacobian(&seg.torque_b_nm);
@@ -34,7 +35,7 @@ impl Mekf {
             let (s0, s1) = (seg.start_s, seg.start_s + seg.duration_s);
             d_omega += m * seg.duration_s;
             d_theta += m * (0.5 * ((t - s0).powi(2) - (t - s1).powi(2)));
-            m_mean += m * (seg.duration_s / t);
+            means.add_stretch(s0, s1, &m);
             let h = seg.duration_s / seg.substeps.max(1) as f64;
             for i in 0..seg.substeps {
                 // The external-torque ramp evaluated at the sub-step's midpoint.
@@ -49,9 +50,7 @@ impl Mekf {
         }
         phi.fixed_view_mut::<3, N_INERTIA>(0, XI).copy_from(&(self.inertia_inv * d_theta));
         phi.fixed_view_mut::<3, N_INERTIA>(3, XI).copy_from(&(self.inertia_inv * d_omega));
-        self.mean_torque_jacobian = m_mean;
-        self.exposure_mean_b = Some(exposure);
-        self.rate_mean_b = Some(rate_mean);
+        self.means = Some(means.finish(exposure, rate_mean, &self.inertia_inv));
         self.x.q_bn = s.q_bn;
         self.x.omega_b_rad_s = s.omega_b_rad_s;
         self.x.torque_b_nm += self.x.torque_rate_b_nm_s * self.dt_s;

@@ -46,9 +46,16 @@ pub struct ControllerConfig {
     /// and z), arcsec: Q_θ = 1/θ_ref².
     pub attitude_ref_arcsec: f64,
     /// Bryson reference of the roll error about the boresight (body +x),
-    /// arcsec (default: `attitude_ref_arcsec`). The telescope cannot see
-    /// roll; its estimate is star-tracker class.
-    pub roll_ref_arcsec: Option<f64>,
+    /// arcsec (default 10). The telescope cannot see roll: its estimate is
+    /// star-tracker class (60″ per sample about the tracker's boresight),
+    /// and a roll loop as stiff as the line of sight's chases that noise
+    /// with roll torques which, through the products of inertia the flight
+    /// model does not know, turn the line of sight. Measured on
+    /// fine-guidance (20 trials, truth 10 %/10°): roll reference 0.1″ (the
+    /// cross-boresight value) 0.0344″ mean, 10 telescope rejections in one
+    /// trial; 3″ 0.0225″; 10″ 0.0226″, 0 rejections; 30″ 0.0226″ with
+    /// the 3-axis error 2.2″ → 2.9″.
+    pub roll_ref_arcsec: f64,
     /// Bryson reference of the rate, arcsec/s: Q_ω = 1/ω_ref² (default 0.3).
     /// Measured on paper-demo: 1.0 points 0.314″ with an exact flight model
     /// but goes unstable under a 10 % / 10° inertia error (the command flips
@@ -118,7 +125,7 @@ impl Default for ControllerConfig {
             kind: ControllerKind::Mpc,
             horizon: 20,
             attitude_ref_arcsec: 0.1,
-            roll_ref_arcsec: None,
+            roll_ref_arcsec: 10.0,
             rate_ref_arcsec_s: 0.3,
             torque_ref_nm: 1e-6,
             torque_limit_nm: finepoint_plant::actuator::DEFAULT_TORQUE_LIMIT_NM,
@@ -141,9 +148,7 @@ impl ControllerConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         in_range("horizon", self.horizon as f64, 10.0, 100.0)?;
         positive("attitude_ref_arcsec", self.attitude_ref_arcsec)?;
-        if let Some(r) = self.roll_ref_arcsec {
-            positive("roll_ref_arcsec", r)?;
-        }
+        positive("roll_ref_arcsec", self.roll_ref_arcsec)?;
         positive("rate_ref_arcsec_s", self.rate_ref_arcsec_s)?;
         positive("torque_ref_nm", self.torque_ref_nm)?;
         positive("torque_limit_nm", self.torque_limit_nm)?;
@@ -163,7 +168,7 @@ impl ControllerConfig {
     /// (rad and rad/s).
     pub fn state_refs(&self) -> SMatrix<f64, 6, 1> {
         let a = self.attitude_ref_arcsec * ARCSEC_RAD;
-        let roll = self.roll_ref_arcsec.map_or(a, |r| r * ARCSEC_RAD);
+        let roll = self.roll_ref_arcsec * ARCSEC_RAD;
         let w = self.rate_ref_arcsec_s * ARCSEC_RAD;
         SMatrix::<f64, 6, 1>::from_column_slice(&[roll, a, a, w, w, w])
     }

@@ -10,7 +10,7 @@
 use crate::scheduler::TickRecord;
 use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
 use finepoint_sensors::telescope::los_angles_rad;
-use nalgebra::{SMatrix, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
 
 /// Metrics of one tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,18 +31,36 @@ pub struct TickMetrics {
     pub nees_attitude: f64,
 }
 
+/// How the truth is expressed in the flight side's state definitions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TruthFrame {
+    /// The telescope's true frame in the body frame.
+    pub telescope_mount: UnitQuaternion<f64>,
+    /// J_flight · J_true⁻¹: the true external torque in the filter's torque
+    /// units (its model accelerates the body by J_flight⁻¹ τ̂; the identity
+    /// when the flight model's inertia is the truth).
+    pub torque_map: Matrix3<f64>,
+}
+
+impl TruthFrame {
+    /// The frame of a perfect flight model: body frame, identity map.
+    pub fn exact() -> Self {
+        Self { telescope_mount: UnitQuaternion::identity(), torque_map: Matrix3::identity() }
+    }
+}
+
 /// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for
-/// τ̇; `telescope_mount` the telescope's true frame in the body frame).
+/// τ̇; `frame` maps the truth into the flight side's definitions).
 pub fn tick_metrics(
     r: &TickRecord,
     q_target: &UnitQuaternion<f64>,
     target_n: &Vector3<f64>,
-    telescope_mount: &UnitQuaternion<f64>,
+    frame: &TruthFrame,
     prev_disturbance: Option<Vector3<f64>>,
     dt_s: f64,
 ) -> TickMetrics {
     let q_est = quat_from_wxyz(r.estimate.q_bn);
-    let q_true = r.truth.q_bn * telescope_mount;
+    let q_true = r.truth.q_bn * frame.telescope_mount;
     let s_b = q_true.inverse_transform_vector(target_n);
     let los_err_rad = (s_b.y.hypot(s_b.z)).atan2(s_b.x);
     let dtheta = attitude_error_rad(&q_est, &q_true);
@@ -52,8 +70,8 @@ pub fn tick_metrics(
         dtheta,
         r.truth.omega_b_rad_s - Vector3::from(est.omega_b_rad_s),
         r.truth.gyro_bias_rad_s - Vector3::from(est.gyro_bias_rad_s),
-        r.truth.disturbance_b_nm - Vector3::from(est.torque_b_nm),
-        tau_rate - Vector3::from(est.torque_rate_b_nm_s),
+        frame.torque_map * r.truth.disturbance_b_nm - Vector3::from(est.torque_b_nm),
+        frame.torque_map * tau_rate - Vector3::from(est.torque_rate_b_nm_s),
     ];
     let mut e = SMatrix::<f64, 15, 1>::zeros();
     for (b, v) in blocks.iter().enumerate() {

@@ -13,7 +13,7 @@ mod wheel_stats;
 
 pub use digest::{digest_log, Digester};
 pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
-pub use metrics::{tick_metrics, TickMetrics};
+pub use metrics::{tick_metrics, TickMetrics, TruthFrame};
 pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
 pub use summary::{

@@ -5,7 +5,7 @@
 
 use super::digest::Digester;
 use super::latency::Latency;
-use super::metrics::{tick_metrics, TickMetrics};
+use super::metrics::{tick_metrics, TickMetrics, TruthFrame};
 use crate::scenario::Scenario;
 use crate::scheduler::TickRecord;
 use finepoint_msgs::{rejected, status};
@@ -158,7 +158,7 @@ impl Settling {
 pub struct RunStats {
     q_target: UnitQuaternion<f64>,
     target_n: Vector3<f64>,
-    telescope_mount: UnitQuaternion<f64>,
+    truth_frame: TruthFrame,
     period_s: f64,
     actuator_limit_nm: f64,
     prev_disturbance_b_nm: Option<Vector3<f64>>,
@@ -199,6 +199,20 @@ pub struct RunStats {
     pub wheels: Option<super::wheel_stats::WheelStats>,
 }
 
+/// The truth in the flight side's definitions for `scn`: the telescope's
+/// true mount, and J_flight J_true⁻¹ (identity if either inertia is unusable,
+/// which validation refuses before a run).
+fn truth_frame(scn: &Scenario) -> TruthFrame {
+    let map = match (scn.flight_model(), scn.true_spacecraft()) {
+        (Ok(f), Ok(t)) => t.inertia_b_kg_m2.try_inverse().map(|inv| f.inertia_b_kg_m2 * inv),
+        _ => None,
+    };
+    TruthFrame {
+        telescope_mount: scn.sensor_mountings().telescope_misalignment,
+        torque_map: map.unwrap_or_else(nalgebra::Matrix3::identity),
+    }
+}
+
 impl RunStats {
     /// Statistics of a run of `scn` (its target, period, actuator limit and
     /// `[report]` settings); `measured_from_s` starts the measured window;
@@ -207,7 +221,7 @@ impl RunStats {
         Self {
             q_target: scn.target.attitude(),
             target_n: scn.target.direction_n(),
-            telescope_mount: scn.sensor_mountings().telescope_misalignment,
+            truth_frame: truth_frame(scn),
             period_s: scn.clock.period_s,
             actuator_limit_nm: scn.actuator.torque_limit_nm,
             prev_disturbance_b_nm: None,
@@ -234,7 +248,7 @@ impl RunStats {
 
     /// Add one finished tick (in tick order); returns its metrics.
     pub fn push(&mut self, r: &TickRecord) -> TickMetrics {
-        let m = tick_metrics(r, &self.q_target, &self.target_n, &self.telescope_mount, self.prev_disturbance_b_nm, self.period_s);
+        let m = tick_metrics(r, &self.q_target, &self.target_n, &self.truth_frame, self.prev_disturbance_b_nm, self.period_s);
         self.prev_disturbance_b_nm = Some(r.truth.disturbance_b_nm);
         self.ticks += 1;
         let t_ns = r.sample.t_ns;

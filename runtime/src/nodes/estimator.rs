@@ -52,7 +52,7 @@ fn with_wheel_noise(
     mut cfg: finepoint_estimator::MekfConfig,
 ) -> finepoint_estimator::MekfConfig {
     let Some(set) = &flight.wheels else { return cfg };
-    let rho = set.torque_noise_nm_rt_hz;
+    let rho = set.torque_noise_nm_rt_hz * std::env::var("FP_RHO").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(1.0);
     if rho > 0.0 {
         let axes = set.spin_axes_b();
         let per_axis = (0..3).map(|i| axes.iter().map(|a| a[i] * a[i]).sum::<f64>().sqrt()).fold(0.0, f64::max);

@@ -83,6 +83,12 @@ pub struct Truth {
     pub wheel_momentum_b_nms: Vector3<f64>,
     /// The most loaded wheel's share of its momentum capacity, max_j |Ω_j|/Ω_max.
     pub wheel_momentum_fraction: f64,
+    /// The body rate of the wheels' imbalance jitter (in `omega_b_rad_s`),
+    /// rad/s: the periodic response at the wheel frequencies, which the
+    /// flight side's rigid-body model does not describe (0 without wheels).
+    pub jitter_rate_b_rad_s: Vector3<f64>,
+    /// The attitude of the jitter (in `q_bn`), rotation vector, rad.
+    pub jitter_angle_b_rad: Vector3<f64>,
 }
 
 /// What happened inside one control interval [t_k, t_k+1).
@@ -117,6 +123,8 @@ pub struct PlantSim {
     held: ActuatorCommand,
     held_applied_b_nm: Vector3<f64>,
     wheels: Option<wheels::WheelPlant>,
+    /// Inverse of the true (locked-rotor) inertia.
+    inertia_inv: nalgebra::Matrix3<f64>,
     report: ActuatorReport,
     exposure_mean_t: Option<Vector3<f64>>,
     /// Mean body rate over the last interval (trapezoidal), for an
@@ -142,7 +150,7 @@ impl PlantSim {
         let q_target = scn.target.attitude();
         let a = scn.initial.attitude_error_arcsec;
         let w = scn.initial.rate_arcsec_s;
-        let att = AttitudeState {
+        let mut att = AttitudeState {
             q_bn: q_target * quat_from_rotation_vector(&(Vector3::from(a) * ARCSEC_RAD)),
             omega_b_rad_s: Vector3::from(w) * ARCSEC_RAD,
         };
@@ -153,6 +161,21 @@ impl PlantSim {
             ActuatorKind::Ideal => None,
             ActuatorKind::ReactionWheels => Some(wheels::WheelPlant::new(scn, sc.inertia_b_kg_m2, step_s)?),
         };
+        // The first samples' means (the exposure before t_0, an integrating
+        // gyro's period): the mean state's (None: the instantaneous one).
+        let mut initial_means = (None, None);
+        let inertia_inv = sc.inertia_b_kg_m2.try_inverse().unwrap_or_else(nalgebra::Matrix3::zeros);
+        if let Some(w) = &wheels {
+            let j_inv = inertia_inv;
+            // The configured initial state is the mean one: the wheels have
+            // been spinning, so the body already carries their jitter, and
+            // the first exposure and gyro period average it out.
+            let (d_omega, d_theta) = w.jitter(&j_inv);
+            let star_t = (att.q_bn * mounts.telescope_misalignment).inverse_transform_vector(&scn.target.direction_n());
+            initial_means = (Some(star_t), Some(att.omega_b_rad_s));
+            att.omega_b_rad_s += d_omega;
+            att.q_bn *= quat_from_rotation_vector(&d_theta);
+        }
         Ok(Self {
             body,
             actuator: TorqueActuator::new(scn.actuator.torque_limit_nm).map_err(|e| e.under("actuator"))?,
@@ -177,9 +200,10 @@ impl PlantSim {
             held: ActuatorCommand::default(),
             held_applied_b_nm: Vector3::zeros(),
             wheels,
+            inertia_inv,
             report: ActuatorReport::default(),
-            exposure_mean_t: None,
-            rate_mean_b_rad_s: None,
+            exposure_mean_t: initial_means.0,
+            rate_mean_b_rad_s: initial_means.1,
             gyro_integrating: scn.gyro.integrating,
             sc,
         })
@@ -237,6 +261,8 @@ impl PlantSim {
             wheel_speed_rad_s: [0.0; 4],
             wheel_momentum_b_nms: Vector3::zeros(),
             wheel_momentum_fraction: 0.0,
+            jitter_rate_b_rad_s: Vector3::zeros(),
+            jitter_angle_b_rad: Vector3::zeros(),
         };
         let mut msg = SensorSample {
             tick: self.tick,
@@ -257,6 +283,7 @@ impl PlantSim {
             truth.wheel_speed_rad_s = w.speed_rad_s();
             truth.wheel_momentum_b_nms = w.momentum_b_nms();
             truth.wheel_momentum_fraction = w.momentum_fraction();
+            (truth.jitter_rate_b_rad_s, truth.jitter_angle_b_rad) = w.jitter(&self.inertia_inv);
         }
         (msg, truth)
     }

@@ -71,6 +71,17 @@ impl WheelPlant {
         })
     }
 
+    /// The body's steady response to the imbalance loads now (used at the start
+    /// (`WheelSet::imbalance_integrals_b` through the inverse inertia
+    /// `inertia_inv`), the rate and the attitude rotation vector of the
+    /// wheels' periodic jitter: added to the configured mean initial state,
+    /// so the run starts inside the jitter instead of with a drift; and the
+    /// part of the truth the filter's rigid-body states do not describe.
+    pub(super) fn jitter(&self, inertia_inv: &Matrix3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let (first, second) = self.body.set().imbalance_integrals_b(&self.speed_rad_s, &self.angle_rad);
+        (inertia_inv * first, inertia_inv * second)
+    }
+
     /// Number of wheels.
     pub(super) fn count(&self) -> usize {
         self.body.set().len()

@@ -8,7 +8,7 @@
 //! the body frame.
 
 use crate::scheduler::TickRecord;
-use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
+use finepoint_plant::frames::{attitude_error_rad, quat_from_rotation_vector, quat_from_wxyz};
 use finepoint_sensors::telescope::los_angles_rad;
 use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
 
@@ -25,7 +25,9 @@ pub struct TickMetrics {
     pub los_angles_rad: [f64; 2],
     /// Knowledge error: the telescope frame's true attitude relative to the estimate, rad.
     pub knowledge_err_rad: Vector3<f64>,
-    /// Normalised estimation error squared over the 15 error states.
+    /// Normalised estimation error squared over the 15 error states, the
+    /// truth taken without the wheels' imbalance jitter (which the filter's
+    /// rigid-body states do not describe).
     pub nees: f64,
     /// NEES of the attitude block alone.
     pub nees_attitude: f64,
@@ -64,11 +66,15 @@ pub fn tick_metrics(
     let s_b = q_true.inverse_transform_vector(target_n);
     let los_err_rad = (s_b.y.hypot(s_b.z)).atan2(s_b.x);
     let dtheta = attitude_error_rad(&q_est, &q_true);
+    // The filter's states describe the rigid body without the wheels'
+    // imbalance jitter: its consistency is judged against that part.
+    let q_mean = r.truth.q_bn * quat_from_rotation_vector(&-r.truth.jitter_angle_b_rad) * frame.telescope_mount;
+    let dtheta_mean = attitude_error_rad(&q_est, &q_mean);
     let tau_rate = prev_disturbance.map(|p| (r.truth.disturbance_b_nm - p) / dt_s).unwrap_or_default();
     let est = &r.estimate;
     let blocks = [
-        dtheta,
-        r.truth.omega_b_rad_s - Vector3::from(est.omega_b_rad_s),
+        dtheta_mean,
+        r.truth.omega_b_rad_s - r.truth.jitter_rate_b_rad_s - Vector3::from(est.omega_b_rad_s),
         r.truth.gyro_bias_rad_s - Vector3::from(est.gyro_bias_rad_s),
         frame.torque_map * r.truth.disturbance_b_nm - Vector3::from(est.torque_b_nm),
         frame.torque_map * tau_rate - Vector3::from(est.torque_rate_b_nm_s),
@@ -80,7 +86,7 @@ pub fn tick_metrics(
     let p = SMatrix::<f64, 15, 15>::from_row_slice(&est.covariance);
     let nees = p.cholesky().map(|c| e.dot(&c.solve(&e))).unwrap_or(f64::NAN);
     let pa = p.fixed_view::<3, 3>(0, 0).into_owned();
-    let nees_attitude = pa.cholesky().map(|c| dtheta.dot(&c.solve(&dtheta))).unwrap_or(f64::NAN);
+    let nees_attitude = pa.cholesky().map(|c| dtheta_mean.dot(&c.solve(&dtheta_mean))).unwrap_or(f64::NAN);
     TickMetrics {
         attitude_err_true_rad: attitude_error_rad(q_target, &q_true),
         attitude_err_est_rad: attitude_error_rad(q_target, &q_est),

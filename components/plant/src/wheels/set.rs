@@ -203,6 +203,32 @@ impl WheelSet {
         tau
     }
 
+    /// The periodic part of the imbalance loads at constant speeds, as the
+    /// zero-mean first and second time integrals of
+    /// [`Self::imbalance_torque_b_nm`] at rotor angles `angle_rad` (N·m·s,
+    /// N·m·s²). A wheel's load rotates at its speed Ω: u cos(Ωt + φ) +
+    /// v sin(Ωt + φ) integrates to the same load a quarter turn back over
+    /// Ω, and twice to minus the load over Ω². A body that has carried
+    /// spinning wheels for a while moves with J⁻¹ times these on top of its
+    /// mean rate and attitude: a run that starts the loads on a body
+    /// without them starts a drift instead (up to r U_s Ω / J, ≈ 10″/s for
+    /// the RW400 class at 1000 rpm).
+    pub fn imbalance_integrals_b(&self, speed_rad_s: &WheelVector, angle_rad: &WheelVector) -> (Vector3<f64>, Vector3<f64>) {
+        let (mut first, mut second) = (Vector3::zeros(), Vector3::zeros());
+        for (j, w) in self.wheels.iter().enumerate() {
+            let om = speed_rad_s[j];
+            if om == 0.0 {
+                continue;
+            }
+            let load = |th: f64| {
+                w.position_b_m.cross(&self.static_force_b_n(j, om, th)) + w.in_plane(th, w.dynamic_phase_rad) * (self.dynamic_imbalance_kg_m2 * om * om)
+            };
+            first += load(angle_rad[j] - std::f64::consts::FRAC_PI_2) / om;
+            second -= load(angle_rad[j]) / (om * om);
+        }
+        (first, second)
+    }
+
     /// Relative wheel momentum h_w = Σ J_w Ω_j a_j, body frame, N·m·s (what
     /// a desaturation law sees).
     pub fn momentum_b_nms(&self, speed_rad_s: &WheelVector) -> Vector3<f64> {

@@ -24,16 +24,20 @@ pub const XI: usize = 15;
 pub const ALIGN: usize = 21;
 
 /// Continuous error dynamics F and process noise spectral density Q_c at
-/// body rate `omega`.
+/// body rate `omega`, with stored wheel momentum `h_b_nms` (body frame,
+/// N·m·s): J ω̇ = τ − ω × (J ω + h), the gyroscopic coupling the wheels'
+/// commands cancel at the estimated rate (`WheelCommander`), so the error
+/// keeps δω̇ ∋ J⁻¹ [h×] δω.
 pub fn error_dynamics(
     inertia: &Matrix3<f64>,
     inertia_inv: &Matrix3<f64>,
     omega: &Vector3<f64>,
+    h_b_nms: &Vector3<f64>,
     q_diag: [f64; 5],
 ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
     let mut f = SMatrix::<f64, N, N>::zeros();
     let wx = omega.cross_matrix();
-    let hx = (inertia * omega).cross_matrix();
+    let hx = (inertia * omega + h_b_nms).cross_matrix();
     f.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-wx));
     f.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
     f.fixed_view_mut::<3, 3>(3, 3).copy_from(&(inertia_inv * (hx - wx * inertia)));

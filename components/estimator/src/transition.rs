@@ -34,6 +34,8 @@ pub struct Transition {
     qd0: Mat,
     dphi: [Mat; 3],
     dqd: [Mat; 3],
+    /// The exact Φ(0, h), Q_d(0, h) of the last stored momentum h ≠ 0.
+    momentum: Option<(Vector3<f64>, Mat, Mat)>,
 }
 
 impl Transition {
@@ -42,7 +44,7 @@ impl Transition {
     /// `dt_s`; `max_rate_rad_s` = 0 means always exact.
     pub fn new(inertia: &Matrix3<f64>, inertia_inv: &Matrix3<f64>, q_diag: [f64; 5], dt_s: f64, max_rate_rad_s: f64) -> Self {
         let exact = |w: Vector3<f64>| {
-            let (f, qc) = error_dynamics(inertia, inertia_inv, &w, q_diag);
+            let (f, qc) = error_dynamics(inertia, inertia_inv, &w, &Vector3::zeros(), q_diag);
             discretize(&f, &qc, dt_s)
         };
         let (phi0, mut qd0) = exact(Vector3::zeros());
@@ -64,7 +66,7 @@ impl Transition {
             // (≈ 2e-8 relative away) than at any ‖ω‖ ≳ 1e-8 rad/s.
             qd0 = qd_mean;
         }
-        Self { inertia: *inertia, inertia_inv: *inertia_inv, q_diag, dt_s, max_rate_rad_s, phi0, qd0, dphi, dqd }
+        Self { inertia: *inertia, inertia_inv: *inertia_inv, q_diag, dt_s, max_rate_rad_s, phi0, qd0, dphi, dqd, momentum: None }
     }
 
     /// Whether Φ, Q_d at rate `omega` come from the expansion (else exact).
@@ -72,18 +74,32 @@ impl Transition {
         omega.norm() <= self.max_rate_rad_s
     }
 
-    /// Φ and Q_d at body rate `omega` (rad/s): the first-order expansion
-    /// when ‖ω‖ ≤ `max_rate`, else Van Loan's exact discretisation.
-    pub fn at(&self, omega: &Vector3<f64>) -> (Mat, Mat) {
+    /// Φ and Q_d at body rate `omega` (rad/s) with stored wheel momentum
+    /// `h_b_nms`: the first-order expansion in ω about Φ(0, h) when ‖ω‖ ≤
+    /// `max_rate`, else Van Loan's exact discretisation.
+    pub fn at(&mut self, omega: &Vector3<f64>, h_b_nms: &Vector3<f64>) -> (Mat, Mat) {
         if !self.is_linearised(omega) {
-            let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, omega, self.q_diag);
+            let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, omega, h_b_nms, self.q_diag);
             return discretize(&f, &qc, self.dt_s);
         }
-        let (mut phi, mut qd) = (self.phi0, self.qd0);
+        let (mut phi, mut qd) = if *h_b_nms == Vector3::zeros() { (self.phi0, self.qd0) } else { self.at_momentum(h_b_nms) };
         for i in 0..3 {
             phi += self.dphi[i] * omega[i];
             qd += self.dqd[i] * omega[i];
         }
+        (phi, qd)
+    }
+
+    /// The exact Φ(0, h), Q_d(0, h), recomputed when h has moved.
+    fn at_momentum(&mut self, h: &Vector3<f64>) -> (Mat, Mat) {
+        if let Some((h0, phi, qd)) = &self.momentum {
+            if (h - h0).norm() <= (1e-4 * h0.norm()).max(1e-9) {
+                return (*phi, *qd);
+            }
+        }
+        let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, &Vector3::zeros(), h, self.q_diag);
+        let (phi, qd) = discretize(&f, &qc, self.dt_s);
+        self.momentum = Some((*h, phi, qd));
         (phi, qd)
     }
 }

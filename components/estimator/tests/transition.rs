@@ -16,7 +16,7 @@ const Q: [f64; 5] = [0.0, 1e-18, 1e-19, 1e-22, 9e-24];
 
 fn exact(w: &Vector3<f64>, dt: f64) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
     let j = inertia();
-    let (f, qc) = error_dynamics(&j, &j.try_inverse().unwrap(), w, Q);
+    let (f, qc) = error_dynamics(&j, &j.try_inverse().unwrap(), w, &Vector3::zeros(), Q);
     discretize(&f, &qc, dt)
 }
 
@@ -28,8 +28,8 @@ fn rel(a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, N>) -> f64 {
 fn at_zero_rate_it_is_the_closed_form_chain() {
     let (j, dt) = (inertia(), 0.5);
     let ji = j.try_inverse().unwrap();
-    let t = Transition::new(&j, &ji, Q, dt, 1e-4);
-    let (phi, _) = t.at(&Vector3::zeros());
+    let mut t = Transition::new(&j, &ji, Q, dt, 1e-4);
+    let (phi, _) = t.at(&Vector3::zeros(), &Vector3::zeros());
     // e^{F dt} with F nilpotent: θ ← ω dt, θ ← τ J⁻¹dt²/2, θ ← τ̇ J⁻¹dt³/6,
     // ω ← τ J⁻¹dt, ω ← τ̇ J⁻¹dt²/2, τ ← τ̇ dt; identity on the diagonal.
     let mut want = SMatrix::<f64, N, N>::identity();
@@ -47,13 +47,13 @@ fn at_zero_rate_it_is_the_closed_form_chain() {
 fn first_order_in_rate_matches_van_loan() {
     let (j, dt) = (inertia(), 1.0);
     let ji = j.try_inverse().unwrap();
-    let t = Transition::new(&j, &ji, Q, dt, 1e-4);
+    let mut t = Transition::new(&j, &ji, Q, dt, 1e-4);
     let (phi0, qd0) = exact(&Vector3::zeros(), dt);
     for (k, mag) in [1e-7, 1e-6, 1e-5, 1e-4].into_iter().enumerate() {
         let dir = Vector3::new(0.3 + k as f64, -0.7, 0.5 * k as f64 - 0.2).normalize();
         let w = dir * mag;
         assert!(t.is_linearised(&w));
-        let (phi, qd) = t.at(&w);
+        let (phi, qd) = t.at(&w, &Vector3::zeros());
         let (phi_x, qd_x) = exact(&w, dt);
         // Second order in ‖ω‖dt, plus the derivative's rounding; for Q_d
         // also the ≈ 5e-8 by which Van Loan's own Q_d jumps where the matrix
@@ -72,5 +72,5 @@ fn first_order_in_rate_matches_van_loan() {
     // Above the limit: the exact discretisation, bit for bit.
     let w = Vector3::new(2e-4, 0.0, 0.0);
     assert!(!t.is_linearised(&w));
-    assert_eq!(t.at(&w), exact(&w, dt));
+    assert_eq!(t.at(&w, &Vector3::zeros()), exact(&w, dt));
 }

@@ -239,6 +239,11 @@ pub struct Estimate {
     /// controller that wants the flight model's response to u_des commands
     /// E⁻¹·u_des.
     pub torque_effectiveness: [f64; 9],
+    /// The estimated star-tracker alignment relative to the telescope (the
+    /// tracker measures q_bn ⊗ M), rotation vector, rad (0: as believed).
+    pub star_tracker_alignment_rad: [f64; 3],
+    /// Its 1σ per axis, rad.
+    pub star_tracker_alignment_sigma_rad: [f64; 3],
     /// Error-state covariance, row-major 15 × 15, over [δθ, δω, δb, δτ, δτ̇].
     pub covariance: [f64; ERROR_STATES * ERROR_STATES],
     /// Estimator compute time for this tick, ns (timing only).
@@ -267,6 +272,8 @@ impl Default for Estimate {
             wheel_count: 0,
             magnetic_field_valid: 0,
             torque_effectiveness: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            star_tracker_alignment_rad: [0.0; 3],
+            star_tracker_alignment_sigma_rad: [0.0; 3],
             covariance: [0.0; ERROR_STATES * ERROR_STATES],
             compute_ns: 0,
             received_mono_ns: 0,
@@ -292,6 +299,8 @@ impl Deterministic for Estimate {
         field("wheel_count", FieldKind::U32, 1),
         field("magnetic_field_valid", FieldKind::U32, 1),
         field("torque_effectiveness", FieldKind::F64, 9),
+        field("star_tracker_alignment_rad", FieldKind::F64, 3),
+        field("star_tracker_alignment_sigma_rad", FieldKind::F64, 3),
         field("covariance", FieldKind::F64, ERROR_STATES * ERROR_STATES),
     ];
     fn write_deterministic(&self, out: &mut Vec<u8>) {
@@ -310,6 +319,8 @@ impl Deterministic for Estimate {
         out.extend_from_slice(&self.wheel_count.to_le_bytes());
         out.extend_from_slice(&self.magnetic_field_valid.to_le_bytes());
         put_f64s(out, &self.torque_effectiveness);
+        put_f64s(out, &self.star_tracker_alignment_rad);
+        put_f64s(out, &self.star_tracker_alignment_sigma_rad);
         put_f64s(out, &self.covariance);
     }
 }

@@ -39,6 +39,8 @@ wire_layout!(Estimate, "finepoint::Estimate::v4", {
     wheel_count: u32, "-", "reaction wheels (0 = ideal torquer)";
     magnetic_field_valid: u32, "-", "1 = magnetic_field_b_t holds a sample";
     torque_effectiveness: [f64; 9], "-", "3×3 row-major E: the body responds to command u as the flight model to E·u";
+    star_tracker_alignment_rad: [f64; 3], "rad", "estimated star-tracker alignment to the telescope, rotation vector";
+    star_tracker_alignment_sigma_rad: [f64; 3], "rad", "its 1σ per axis";
     covariance: [f64; ERROR_STATES * ERROR_STATES], "mixed", "15×15 row-major over [δθ, δω, δb, δτ, δτ̇]";
     compute_ns: u64, "ns", "timing: estimator compute time";
     received_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC when the input arrived";

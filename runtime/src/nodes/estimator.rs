@@ -4,6 +4,7 @@
 //! report of the commands it executed.
 
 use crate::scenario::{FlightModel, Scenario};
+use finepoint_controller::wheels::wheel_momentum_b_nms;
 use finepoint_estimator::{EstimatorError, Measurements, Mekf, SensorModel, TorqueInput};
 use finepoint_msgs::{rejected, Estimate, SensorSample};
 use finepoint_plant::constants::ARCSEC_RAD;
@@ -52,7 +53,7 @@ fn with_wheel_noise(
     mut cfg: finepoint_estimator::MekfConfig,
 ) -> finepoint_estimator::MekfConfig {
     let Some(set) = &flight.wheels else { return cfg };
-    let rho = set.torque_noise_nm_rt_hz * std::env::var("FP_RHO").ok().and_then(|v| v.parse::<f64>().ok()).unwrap_or(1.0);
+    let rho = set.torque_noise_nm_rt_hz;
     if rho > 0.0 {
         let axes = set.spin_axes_b();
         let per_axis = (0..3).map(|i| axes.iter().map(|a| a[i] * a[i]).sum::<f64>().sqrt()).fold(0.0, f64::max);
@@ -66,6 +67,9 @@ fn with_wheel_noise(
 /// The estimator node.
 pub struct EstimatorNode {
     mekf: Mekf,
+    /// The flight model's wheels (rotor inertia, spin axes) for the stored
+    /// momentum from the tachometers; None with the ideal torquer.
+    wheels: Option<(f64, Vec<Vector3<f64>>)>,
 }
 
 impl EstimatorNode {
@@ -74,7 +78,8 @@ impl EstimatorNode {
         let flight = scn.flight_model()?;
         let model = sensor_model_of(scn, &flight)?;
         let cfg = with_wheel_noise(&flight, &model, scn.estimator.clone());
-        Ok(Self { mekf: Mekf::new(model, cfg, scn.clock.period_s)? })
+        let wheels = flight.wheels.as_ref().map(|set| (set.inertia_kg_m2, set.spin_axes_b()));
+        Ok(Self { mekf: Mekf::new(model, cfg, scn.clock.period_s)?, wheels })
     }
 
     /// The filter inside.
@@ -105,8 +110,11 @@ impl EstimatorNode {
                 switch_s: s.command_switch_ns as f64 * 1e-9,
             },
         };
+        if let Some((j_w, axes)) = self.wheels.as_ref().filter(|_| s.wheel_count > 0) {
+            let n = (s.wheel_count as usize).min(axes.len());
+            self.mekf.set_wheel_momentum(wheel_momentum_b_nms(*j_w, &axes[..n], &s.wheel_speed_rad_s[..n]));
+        }
         let x = *self.mekf.step(&m)?;
-        if std::env::var_os("FP_DEBUG").is_some() && (s.tick < 25 || s.tick % 100 == 99) { let p = self.mekf.covariance(); eprintln!("DBG tick {} xi {:?} sd {:?}", s.tick, x.inertia_error.as_slice().iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>(), (15..21).map(|i| format!("{:.3}", p[(i,i)].sqrt())).collect::<Vec<_>>()); }
         let flags = self.mekf.last_rejected();
         out.rejected =
             if flags.telescope { rejected::TELESCOPE } else { 0 } | if flags.star_tracker { rejected::STAR_TRACKER } else { 0 };
@@ -117,6 +125,10 @@ impl EstimatorNode {
             }
         }
         let p = self.mekf.covariance();
+        out.star_tracker_alignment_rad = x.star_tracker_alignment.scaled_axis().into();
+        for i in 0..3 {
+            out.star_tracker_alignment_sigma_rad[i] = p[(finepoint_estimator::ALIGN + i, finepoint_estimator::ALIGN + i)].sqrt();
+        }
         for i in 0..15 {
             for j in 0..15 {
                 out.covariance[15 * i + j] = p[(i, j)];

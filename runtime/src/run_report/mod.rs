@@ -17,7 +17,7 @@ pub use metrics::{tick_metrics, TickMetrics, TruthFrame};
 pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
 pub use summary::{
-    FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
+    AlignmentSummary, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
     SensorsSummary, SolveTimes, TelescopeSummary,
 };
 pub use trajectory::{

@@ -195,6 +195,12 @@ pub struct RunStats {
     pub digest: Digester,
     /// Latency histograms and deadline accounting.
     pub latency: Latency,
+    /// The true star-tracker-to-telescope rotation vector, arcsec.
+    pub alignment_true_arcsec: [f64; 3],
+    /// The filter's alignment estimate at the last tick, arcsec.
+    pub alignment_estimated_arcsec: [f64; 3],
+    /// Its 1σ per axis at the last tick, arcsec.
+    pub alignment_sigma_arcsec: [f64; 3],
     /// Reaction wheels only: speeds, zero crossings, saturation, momentum.
     pub wheels: Option<super::wheel_stats::WheelStats>,
 }
@@ -241,6 +247,12 @@ impl RunStats {
             nees_attitude: FiniteMean::default(),
             digest: Digester::default(),
             latency,
+            alignment_true_arcsec: {
+                let m = scn.sensor_mountings();
+                (m.telescope_misalignment.inverse() * m.star_tracker_misalignment).scaled_axis().map(|v| v / ARCSEC_RAD).into()
+            },
+            alignment_estimated_arcsec: [0.0; 3],
+            alignment_sigma_arcsec: [0.0; 3],
             wheels: (scn.actuator.kind == crate::scenario::ActuatorKind::ReactionWheels)
                 .then(super::wheel_stats::WheelStats::default),
         }
@@ -251,6 +263,10 @@ impl RunStats {
         let m = tick_metrics(r, &self.q_target, &self.target_n, &self.truth_frame, self.prev_disturbance_b_nm, self.period_s);
         self.prev_disturbance_b_nm = Some(r.truth.disturbance_b_nm);
         self.ticks += 1;
+        if r.estimate.valid != 0 {
+            self.alignment_estimated_arcsec = r.estimate.star_tracker_alignment_rad.map(|v| v / ARCSEC_RAD);
+            self.alignment_sigma_arcsec = r.estimate.star_tracker_alignment_sigma_rad.map(|v| v / ARCSEC_RAD);
+        }
         let t_ns = r.sample.t_ns;
         for w in [&mut self.whole, &mut self.settled, &mut self.measured] {
             w.add(t_ns, &m);

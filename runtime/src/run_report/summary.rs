@@ -94,6 +94,20 @@ pub struct FlightModelSummary {
     pub compute_delay_s: f64,
 }
 
+/// The star tracker's alignment to the telescope: the rotation the flight
+/// side does not know and estimates (the tracker measures q ⊗ M).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct AlignmentSummary {
+    /// The true rotation from the telescope's frame to the star tracker's,
+    /// rotation vector, arcsec.
+    pub true_arcsec: [f64; 3],
+    /// The filter's estimate at the last tick, arcsec.
+    pub estimated_arcsec: [f64; 3],
+    /// The estimate's 1σ per axis at the last tick, arcsec (about the
+    /// telescope's boresight, x, only the tracker sees it: its prior stays).
+    pub sigma_arcsec: [f64; 3],
+}
+
 /// The run summary.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct RunSummary {
@@ -162,6 +176,8 @@ pub struct RunSummary {
     /// Reaction wheels only (absent with the ideal torquer).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wheels: Option<super::WheelSummary>,
+    /// The star tracker's alignment to the telescope, true and estimated.
+    pub star_tracker_alignment: AlignmentSummary,
 }
 
 /// The pointing over the settled window, and how the loop got there.
@@ -320,6 +336,11 @@ impl RunSummary {
             latency: stats.latency.summary(),
             deadline: stats.latency.deadline.clone(),
             wheels: stats.wheels.as_ref().map(|w| w.summary()),
+            star_tracker_alignment: AlignmentSummary {
+                true_arcsec: stats.alignment_true_arcsec,
+                estimated_arcsec: stats.alignment_estimated_arcsec,
+                sigma_arcsec: stats.alignment_sigma_arcsec,
+            },
         }
     }
 }

@@ -23,6 +23,8 @@ pub struct WheelSummary {
     /// Largest share of a wheel's momentum capacity, max_j |Ω_j| / Ω_max
     /// over the ticks (1: a wheel at its speed limit).
     pub max_momentum_fraction: f64,
+    /// The wheels' stored momentum at t = 0, |Σ J_w Ω_j a_j|, N·m·s.
+    pub initial_momentum_nms: f64,
 }
 
 /// Accumulates [`WheelSummary`] tick by tick.
@@ -37,6 +39,9 @@ impl WheelStats {
     /// Add one tick of a run with `wheel_count` > 0.
     pub fn push(&mut self, r: &TickRecord) {
         let s = &mut self.summary;
+        if r.sample.tick == 0 {
+            s.initial_momentum_nms = r.truth.wheel_momentum_b_nms.norm();
+        }
         let n = (r.sample.wheel_count as usize).min(4);
         for (j, w) in r.truth.wheel_speed_rad_s.iter().enumerate().take(n) {
             s.max_speed_rpm = s.max_speed_rpm.max(w.abs() / RPM_TO_RAD_S);

@@ -87,6 +87,8 @@ pub struct Mekf {
     jump_cov: SMatrix<f64, N, N>,
     /// The stated inertia uncertainty and the command's torque error per ξ.
     inertia: InertiaKnowledge,
+    /// Stored wheel momentum, body frame, N·m·s ([`Mekf::set_wheel_momentum`]).
+    wheel_momentum_b_nms: Vector3<f64>,
 }
 
 /// Which sensor a measurement row came from (the gate to apply).
@@ -155,6 +157,7 @@ impl Mekf {
             acquisition_step: None,
             jump_cov,
             inertia,
+            wheel_momentum_b_nms: Vector3::zeros(),
         })
     }
 
@@ -205,6 +208,16 @@ impl Mekf {
     /// The error-state covariance over [δθ, δω, δb, δτ, δτ̇].
     pub fn covariance(&self) -> &SMatrix<f64, N, N> {
         &self.p
+    }
+
+    /// Set the wheels' stored momentum h_w (body frame, N·m·s, from the
+    /// tachometers and the flight model's wheel set) for the next steps: the
+    /// error dynamics carry its gyroscopic coupling (module `model`; the
+    /// nominal propagation leaves −ω × h_w out because the wheel commands
+    /// cancel it at the estimated rate and the reported command includes
+    /// that).
+    pub fn set_wheel_momentum(&mut self, h_b_nms: Vector3<f64>) {
+        self.wheel_momentum_b_nms = h_b_nms;
     }
 
     /// The torque effectiveness of the current inertia-knowledge estimate

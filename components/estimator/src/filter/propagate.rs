@@ -16,7 +16,7 @@ impl Mekf {
     /// them) corrected by the estimated inertia error, u + M(u) ξ̂, and the
     /// covariance.
     pub(super) fn propagate(&mut self, input: &TorqueInput) {
-        let (mut phi, qd) = self.transition.at(&self.x.omega_b_rad_s);
+        let (mut phi, qd) = self.transition.at(&self.x.omega_b_rad_s, &self.wheel_momentum_b_nms);
         let mut s = AttitudeState { q_bn: self.x.q_bn, omega_b_rad_s: self.x.omega_b_rad_s };
         let star_b = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&self.model.guide_star_n);
         // Trapezoidal mean of the star direction over the period (the exposure).
@@ -48,8 +48,16 @@ impl Mekf {
                 rate_mean += (0.5 * h / self.dt_s) * (rate_before + s.omega_b_rad_s);
             }
         }
-        phi.fixed_view_mut::<3, N_INERTIA>(0, XI).copy_from(&(self.inertia_inv * d_theta));
-        phi.fixed_view_mut::<3, N_INERTIA>(3, XI).copy_from(&(self.inertia_inv * d_omega));
+        if self.wheel_momentum_b_nms == Vector3::zeros() {
+            phi.fixed_view_mut::<3, N_INERTIA>(0, XI).copy_from(&(self.inertia_inv * d_theta));
+            phi.fixed_view_mut::<3, N_INERTIA>(3, XI).copy_from(&(self.inertia_inv * d_omega));
+        } else {
+            // With stored momentum the nutation turns the response within
+            // the period: take Φ's own response to a constant torque error
+            // (the δτ columns) for the period's mean M(u).
+            let resp = phi.fixed_view::<6, 3>(0, 9) * (d_omega / t);
+            phi.fixed_view_mut::<6, N_INERTIA>(0, XI).copy_from(&resp);
+        }
         self.means = Some(means.finish(exposure, rate_mean, &self.inertia_inv));
         self.x.q_bn = s.q_bn;
         self.x.omega_b_rad_s = s.omega_b_rad_s;

@@ -63,23 +63,36 @@ fn flight_model_inertia_is_the_believed_one_and_the_plant_the_true_box() {
 }
 
 #[test]
-fn telescope_misalignment_becomes_the_pointing_bias_across_the_boresight() {
+fn telescope_misalignment_moves_the_body_not_the_science_line_of_sight() {
+    // The guide star is imaged on the science focal plane: the telescope's
+    // true boresight is the science line of sight, so its mount error moves
+    // the body, not the pointing (red when the metric takes body +x).
     let mut scn = scenario("paper-demo");
     scn.flight_model.telescope_misalignment_arcsec = 5.0;
     let phi = scn.sensor_mountings().telescope_misalignment.scaled_axis();
     assert!((phi.norm() / ARCSEC_RAD - 5.0).abs() < 1e-9);
     let o = run(&scn);
-    // The loop centres the star in the true telescope frame: R_misᵀ s_b = x̂,
-    // so s_b = R_mis x̂ ≈ x̂ + φ × x̂ = (1, φ_z, −φ_y): the target settles at
-    // body LOS angles (atan2(s_y, s_x), atan2(s_z, s_x)) = (φ_z, −φ_y).
     let settled: Vec<_> = o.metrics.iter().skip(120).collect();
     let n = settled.len() as f64;
     let mean = |i: usize| settled.iter().map(|m| m.los_angles_rad[i]).sum::<f64>() / n / ARCSEC_RAD;
+    for i in 0..2 {
+        assert!(mean(i).abs() < 0.15, "science LOS axis {i}: mean {:.3}″, expected 0", mean(i));
+    }
+    // The body's +x carries the mount error: R_misᵀ s_b = x̂, so s_b ≈
+    // (1, φ_z, −φ_y) and body +x sits at LOS angles (φ_z, −φ_y).
+    let target_n = scn.target.direction_n();
+    let body: Vec<[f64; 2]> = o
+        .records
+        .iter()
+        .skip(120)
+        .map(|r| finepoint_sensors::telescope::los_angles_rad(&r.truth.q_bn.inverse_transform_vector(&target_n)))
+        .collect();
     let expected = [phi.z / ARCSEC_RAD, -phi.y / ARCSEC_RAD];
     for (i, e) in expected.iter().enumerate() {
-        assert!((mean(i) - e).abs() < 0.15, "LOS axis {i}: mean {:.3}″, expected {e:.3}″", mean(i));
+        let m = body.iter().map(|a| a[i]).sum::<f64>() / body.len() as f64 / ARCSEC_RAD;
+        assert!((m - e).abs() < 0.15, "body +x axis {i}: mean {m:.3}″, expected {e:.3}″");
     }
-    assert!(o.summary.rms_los_arcsec > 0.5 * phi.yz().norm() / ARCSEC_RAD);
+    assert!(o.summary.rms_los_arcsec < 0.5 * phi.yz().norm() / ARCSEC_RAD);
 }
 
 #[test]

@@ -134,11 +134,12 @@ fn flight_model_torque_limit_defaults_to_the_wheel_box() {
     // The node's law plans with it: a huge error saturates at the box, not at 2 mN·m.
     let mut node = ControllerNode::from_scenario(&scn).unwrap();
     let mut e = estimate(&scn, 0, 4, [0.0; 4], [0.0; 3], 0);
-    let far = scn.target.attitude() * UnitQuaternion::from_scaled_axis(Vector3::new(0.3, 0.0, 0.0));
+    // (across the boresight: the roll loop is soft by default)
+    let far = scn.target.attitude() * UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.3, 0.0));
     e.q_bn = [far.w, far.i, far.j, far.k];
     let cmd = node.handle(&e);
     // (reported as the wheels give it: within the drive's LSB, 2.44e-7 N·m)
-    assert!((cmd.torque_b_nm[0].abs() - expected).abs() < 2.5e-7, "{:?}", cmd.torque_b_nm);
+    assert!((cmd.torque_b_nm[1].abs() - expected).abs() < 2.5e-7, "{:?}", cmd.torque_b_nm);
     // An explicit [flight_model] torque_limit_nm wins; the ideal torquer keeps the actuator's.
     let own = wheeled("[flight_model]\ntorque_limit_nm = 1e-3\n");
     assert_eq!(own.flight_model().unwrap().torque_limit_nm, 1e-3);

@@ -176,7 +176,7 @@ fn type_names_are_the_ones_iceoryx2_registers() {
     // The `#[type_name]` strings the messages' ZeroCopySend derive declares,
     // as the record log and iceoryx2 see them, spelled out here independently.
     assert_eq!(SensorSample::TYPE_NAME, "finepoint::SensorSample::v3");
-    assert_eq!(Estimate::TYPE_NAME, "finepoint::Estimate::v3");
+    assert_eq!(Estimate::TYPE_NAME, "finepoint::Estimate::v4");
     assert_eq!(Command::TYPE_NAME, "finepoint::Command::v3");
     assert_eq!(Hello::TYPE_NAME, "finepoint::Hello::v1");
     let src = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("components/msgs/src/lib.rs")).unwrap();

@@ -50,9 +50,9 @@ _Static_assert(offsetof(fp_sensor_sample, wheel_count) == 208, "fp_sensor_sample
 _Static_assert(offsetof(fp_sensor_sample, magnetometer_valid) == 212, "fp_sensor_sample.magnetometer_valid");
 _Static_assert(offsetof(fp_sensor_sample, publish_mono_ns) == 216, "fp_sensor_sample.publish_mono_ns");
 
-/* type_name "finepoint::Estimate::v3": 2064 bytes, alignment 8 */
-#define FP_ESTIMATE_TYPE_NAME "finepoint::Estimate::v3"
-#define FP_ESTIMATE_LAYOUT_HASH UINT64_C(0xa1df6472833302b2)
+/* type_name "finepoint::Estimate::v4": 2184 bytes, alignment 8 */
+#define FP_ESTIMATE_TYPE_NAME "finepoint::Estimate::v4"
+#define FP_ESTIMATE_LAYOUT_HASH UINT64_C(0xc8c9a2c02bfabffd)
 typedef struct fp_estimate {
     uint64_t tick; /* -, tick k of the SensorSample answered; u64::MAX = stop */
     uint64_t t_ns; /* ns, simulation time t_k */
@@ -68,12 +68,15 @@ typedef struct fp_estimate {
     double magnetic_field_b_t[3]; /* T, geomagnetic field, body frame (magnetometer) */
     uint32_t wheel_count; /* -, reaction wheels (0 = ideal torquer) */
     uint32_t magnetic_field_valid; /* -, 1 = magnetic_field_b_t holds a sample */
+    double torque_effectiveness[9]; /* -, 3×3 row-major E: the body responds to command u as the flight model to E·u */
+    double star_tracker_alignment_rad[3]; /* rad, estimated star-tracker alignment to the telescope, rotation vector */
+    double star_tracker_alignment_sigma_rad[3]; /* rad, its 1σ per axis */
     double covariance[225]; /* mixed, 15×15 row-major over [δθ, δω, δb, δτ, δτ̇] */
     uint64_t compute_ns; /* ns, timing: estimator compute time */
     uint64_t received_mono_ns; /* ns, timing: CLOCK_MONOTONIC when the input arrived */
     uint64_t publish_mono_ns; /* ns, timing: CLOCK_MONOTONIC at publish */
 } fp_estimate;
-_Static_assert(sizeof(fp_estimate) == 2064, "fp_estimate size");
+_Static_assert(sizeof(fp_estimate) == 2184, "fp_estimate size");
 _Static_assert(_Alignof(fp_estimate) == 8, "fp_estimate alignment");
 _Static_assert(offsetof(fp_estimate, tick) == 0, "fp_estimate.tick");
 _Static_assert(offsetof(fp_estimate, t_ns) == 8, "fp_estimate.t_ns");
@@ -89,10 +92,13 @@ _Static_assert(offsetof(fp_estimate, wheel_speed_rad_s) == 176, "fp_estimate.whe
 _Static_assert(offsetof(fp_estimate, magnetic_field_b_t) == 208, "fp_estimate.magnetic_field_b_t");
 _Static_assert(offsetof(fp_estimate, wheel_count) == 232, "fp_estimate.wheel_count");
 _Static_assert(offsetof(fp_estimate, magnetic_field_valid) == 236, "fp_estimate.magnetic_field_valid");
-_Static_assert(offsetof(fp_estimate, covariance) == 240, "fp_estimate.covariance");
-_Static_assert(offsetof(fp_estimate, compute_ns) == 2040, "fp_estimate.compute_ns");
-_Static_assert(offsetof(fp_estimate, received_mono_ns) == 2048, "fp_estimate.received_mono_ns");
-_Static_assert(offsetof(fp_estimate, publish_mono_ns) == 2056, "fp_estimate.publish_mono_ns");
+_Static_assert(offsetof(fp_estimate, torque_effectiveness) == 240, "fp_estimate.torque_effectiveness");
+_Static_assert(offsetof(fp_estimate, star_tracker_alignment_rad) == 312, "fp_estimate.star_tracker_alignment_rad");
+_Static_assert(offsetof(fp_estimate, star_tracker_alignment_sigma_rad) == 336, "fp_estimate.star_tracker_alignment_sigma_rad");
+_Static_assert(offsetof(fp_estimate, covariance) == 360, "fp_estimate.covariance");
+_Static_assert(offsetof(fp_estimate, compute_ns) == 2160, "fp_estimate.compute_ns");
+_Static_assert(offsetof(fp_estimate, received_mono_ns) == 2168, "fp_estimate.received_mono_ns");
+_Static_assert(offsetof(fp_estimate, publish_mono_ns) == 2176, "fp_estimate.publish_mono_ns");
 
 /* type_name "finepoint::Command::v3": 144 bytes, alignment 8 */
 #define FP_COMMAND_TYPE_NAME "finepoint::Command::v3"

@@ -69,6 +69,9 @@ class Estimate(ctypes.Structure):
         ("magnetic_field_b_t", f64 * 3),
         ("wheel_count", u32),
         ("magnetic_field_valid", u32),
+        ("torque_effectiveness", f64 * 9),
+        ("star_tracker_alignment_rad", f64 * 3),
+        ("star_tracker_alignment_sigma_rad", f64 * 3),
         ("covariance", f64 * 225),
         ("compute_ns", u64),
         ("received_mono_ns", u64),
@@ -77,7 +80,7 @@ class Estimate(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::Estimate::v3"
+        return "finepoint::Estimate::v4"
 
 
 def command_fields(broken=""):

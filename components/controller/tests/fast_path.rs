@@ -15,7 +15,10 @@ fn fast_path_equals_the_qp_whenever_taken_and_is_not_taken_at_the_limit() {
     let inertia = Matrix3::new(0.0417, 0.002, -0.001, 0.002, 0.0833, 0.003, -0.001, 0.003, 0.1083);
     for dt_s in [1.0, 0.1] {
         let model = PointingModel::new(&inertia, dt_s);
-        let cfg = ControllerConfig { exact_fast_path: true, torque_limit_nm: 1e-4, ..Default::default() };
+        // Isotropic attitude weights: with the default 10″ roll reference the
+        // QP's weights span 1e4 more and its Tight tolerance no longer
+        // resolves 1e-9 of the fast path at Δt 0.1 s.
+        let cfg = ControllerConfig { exact_fast_path: true, torque_limit_nm: 1e-4, roll_ref_arcsec: 0.1, ..Default::default() };
         let limit = cfg.torque_limit_nm;
         let mut fast = Mpc::new(&model, &cfg).unwrap();
         let mut qp = Mpc::new(&model, &ControllerConfig { solver: SolverPreset::Tight, ..cfg.clone() }).unwrap();

@@ -56,8 +56,9 @@ fn finite_horizon_recursion_matches_its_first_steps_by_hand() {
     let k2 = (r + m.b.transpose() * q * m.b).try_inverse().unwrap() * m.b.transpose() * q * m.a;
     let got = finite_horizon_gain(&m, &q, &r, &zero, 2).unwrap();
     assert!((got - k2).norm() < 1e-12 * k2.norm(), "{got} vs {k2}");
-    // Long horizons converge to the infinite-horizon LQR gain.
+    // Long horizons converge to the infinite-horizon LQR gain (the soft
+    // 10″ roll loop is the slowest mode: 400 stages).
     let lqr = Lqr::new(&m, &cfg).unwrap();
-    let k100 = finite_horizon_gain(&m, &q, &r, &zero, 100).unwrap();
-    assert!((k100 - lqr.k).norm() < 1e-6 * lqr.k.norm(), "{}", (k100 - lqr.k).norm() / lqr.k.norm());
+    let k400 = finite_horizon_gain(&m, &q, &r, &zero, 400).unwrap();
+    assert!((k400 - lqr.k).norm() < 1e-6 * lqr.k.norm(), "{}", (k400 - lqr.k).norm() / lqr.k.norm());
 }

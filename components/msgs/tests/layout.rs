@@ -36,8 +36,9 @@ fn sizes_are_stable() {
     // previous and current command 3 + 3, switch instant, wheel speeds 4,
     // magnetometer 3, two u32 (wheel count, magnetometer valid), publish stamp.
     assert_eq!(std::mem::size_of::<SensorSample>(), 8 * 2 + 8 * 9 + 4 * 2 + 8 * 6 + 8 + 8 * 7 + 4 * 2 + 8);
-    // Estimate: + wheel speeds 4, field 3, two u32.
-    assert_eq!(std::mem::size_of::<Estimate>(), 8 * 4 + 4 * 2 + 8 * (4 + 3 * 5 + 225) + 8 + 8 * 7 + 4 * 2);
+    // Estimate: + wheel speeds 4, field 3, two u32, torque effectiveness 9,
+    // star-tracker alignment 3 and its σ 3.
+    assert_eq!(std::mem::size_of::<Estimate>(), 8 * 4 + 4 * 2 + 8 * (4 + 3 * 5 + 225) + 8 + 8 * 7 + 4 * 2 + 8 * 15);
     // Command: tick, t_ns, torque 3, four u32, wheel torques 4, dipole 3, four timing stamps.
     assert_eq!(std::mem::size_of::<Command>(), 8 * 2 + 24 + 16 + 8 * 7 + 32);
 }

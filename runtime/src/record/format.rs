@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 /// First bytes of every log.
 pub const MAGIC: [u8; 8] = *b"FPLOG\0\r\n";
 /// The format version this build writes and reads.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 
 /// Bytes of a record's head: channel (1), tick (8, LE), payload length (4, LE).
 pub const FRAME_HEAD_BYTES: usize = 13;

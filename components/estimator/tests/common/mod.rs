@@ -155,7 +155,7 @@ pub fn run_spec(spec: &RunSpec) -> Vec<Step> {
         for (i, v) in e.iter().enumerate() {
             ev.fixed_rows_mut::<3>(3 * i).copy_from(v);
         }
-        let nees = ev.dot(&f.covariance().cholesky().unwrap().solve(&ev));
+        let nees = ev.dot(&f.covariance().fixed_view::<15, 15>(0, 0).into_owned().cholesky().unwrap().solve(&ev));
         out.push(Step {
             nees,
             torque_err: e[3],

@@ -142,7 +142,8 @@ mod tests {
         for scale in [1e-2, 1e-3] {
             let xi = SVector::<f64, 6>::new(0.3, -0.2, 0.1, 0.2, -0.1, 0.3) * scale;
             let eig = j.symmetric_eigen();
-            let moments = Matrix3::from_diagonal(&eig.eigenvalues.component_mul(&Vector3::new(1.0 + xi[0], 1.0 + xi[1], 1.0 + xi[2])));
+            let moments =
+                Matrix3::from_diagonal(&eig.eigenvalues.component_mul(&Vector3::new(1.0 + xi[0], 1.0 + xi[1], 1.0 + xi[2])));
             let r = UnitQuaternion::from_scaled_axis(Vector3::new(xi[3], xi[4], xi[5])).to_rotation_matrix().into_inner();
             let j_true = r * eig.eigenvectors * moments * eig.eigenvectors.transpose() * r.transpose();
             let exact = j * (j_true.try_inverse().unwrap() - j.try_inverse().unwrap()) * u;

@@ -94,7 +94,7 @@ mod tests {
         let (mut angle, mut rate) = (0.0, 0.0);
         for k in 0..n {
             let s = (k as f64 + 0.5) * t / n as f64; // back from the end
-            // e(T − s) − e_T = ∫₀ˢ (s − r) a(T − r) dr, ω likewise.
+                                                     // e(T − s) − e_T = ∫₀ˢ (s − r) a(T − r) dr, ω likewise.
             let m = 400;
             let (mut e, mut w) = (0.0, 0.0);
             for j in 0..m {

@@ -79,7 +79,13 @@ impl Row {
     /// [t − T, t]: the prediction uses the mean predicted direction and the
     /// mean attitude error is `means.angle_jacobian` δx (module `means`);
     /// before the first propagation the sample is instantaneous.
-    pub fn telescope(x: &StateEstimate, star_n: &Vector3<f64>, los: [f64; 2], sigma_rad: f64, means: Option<&PeriodMeans>) -> Self {
+    pub fn telescope(
+        x: &StateEstimate,
+        star_n: &Vector3<f64>,
+        los: [f64; 2],
+        sigma_rad: f64,
+        means: Option<&PeriodMeans>,
+    ) -> Self {
         let s = means.map_or_else(|| x.q_bn.inverse_transform_vector(star_n), |m| m.star_b);
         let pred = [s.y.atan2(s.x), s.z.atan2(s.x)];
         let dxy = s.x * s.x + s.y * s.y;

@@ -17,8 +17,8 @@ pub use metrics::{tick_metrics, TickMetrics, TruthFrame};
 pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
 pub use summary::{
-    AlignmentSummary, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
-    SensorsSummary, SolveTimes, TelescopeSummary,
+    AlignmentSummary, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected,
+    RunSummary, SensorsSummary, SolveTimes, TelescopeSummary,
 };
 pub use trajectory::{
     LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, WheelColumns, MAX_LOS_POINTS, MAX_POINTING_POINTS,

@@ -221,7 +221,8 @@ impl WheelSet {
                 continue;
             }
             let load = |th: f64| {
-                w.position_b_m.cross(&self.static_force_b_n(j, om, th)) + w.in_plane(th, w.dynamic_phase_rad) * (self.dynamic_imbalance_kg_m2 * om * om)
+                w.position_b_m.cross(&self.static_force_b_n(j, om, th))
+                    + w.in_plane(th, w.dynamic_phase_rad) * (self.dynamic_imbalance_kg_m2 * om * om)
             };
             first += load(angle_rad[j] - std::f64::consts::FRAC_PI_2) / om;
             second -= load(angle_rad[j]) / (om * om);

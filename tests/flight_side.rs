@@ -1,8 +1,9 @@
 //! The flight side sees only what flight software would (issue 11):
 //! * the estimator and controller are built from the flight model — the
 //!   summary's flight inertia is the believed one, the plant's the true box;
-//! * an unknown telescope misalignment becomes a pointing bias equal to the
-//!   misalignment's component across the boresight (small-angle geometry);
+//! * an unknown telescope misalignment moves the body, not the science
+//!   line of sight (the telescope's true boresight), by its component
+//!   across the boresight (small-angle geometry);
 //! * the estimator learns the torque from the actuator's command report,
 //!   never from the plant's saturated torque;
 //! * a computational delay holds the previous command for that long, is

@@ -128,6 +128,21 @@ pub struct MekfConfig {
     /// a LEO penumbra crossing): the step's torque-rate part is
     /// `disturbance_jump_nm / disturbance_jump_ramp_s`.
     pub disturbance_jump_ramp_s: f64,
+    /// Slow-drift detection: the number of telescope samples whose
+    /// normalised innovations are summed and tested against the χ² quantile
+    /// with twice as many degrees of freedom at `drift_probability` (module
+    /// `drift`); above it the smallest jump of the jump hypothesis that
+    /// brings the newest sample to its mean d² is added. Default 10; 0 =
+    /// off; at most 100. Needs `disturbance_jump_nm` > 0.
+    pub drift_window: u32,
+    /// The probability that a consistent filter's window passes the drift
+    /// test (default 0.99999). Measured on pointing-vs-sensing (3 seeds, 2
+    /// trials per level): at 0.999 — the sample gate's — false alarms
+    /// cost a little everywhere (mean ratio to Fig. 8 0.851 → 0.876 on the
+    /// file's seed); at 0.99999 the two seeds without a torque-rate kink
+    /// are as without the test (0.855, 0.857) and the one with kinks
+    /// improves (0.944 → 0.903, worst level 2.66 → 1.30). Allowed (0, 1].
+    pub drift_probability: f64,
 }
 
 impl Default for MekfConfig {
@@ -151,6 +166,8 @@ impl Default for MekfConfig {
             acquisition_gate_floor_arcsec: 1.0,
             disturbance_jump_nm: 3e-8,
             disturbance_jump_ramp_s: 10.0,
+            drift_window: 10,
+            drift_probability: 0.99999,
         }
     }
 }
@@ -177,6 +194,8 @@ impl MekfConfig {
         non_negative("acquisition_gate_floor_arcsec", self.acquisition_gate_floor_arcsec)?;
         finepoint_plant::validate::in_range("disturbance_jump_nm", self.disturbance_jump_nm, 0.0, 1.0)?;
         positive("disturbance_jump_ramp_s", self.disturbance_jump_ramp_s)?;
+        gate_probability("drift_probability", self.drift_probability)?;
+        finepoint_plant::validate::in_range("drift_window", f64::from(self.drift_window), 0.0, crate::drift::MAX_WINDOW as f64)?;
         Ok(())
     }
 }

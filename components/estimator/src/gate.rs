@@ -66,6 +66,10 @@ pub struct Rejections {
     /// hypothesis (`disturbance_jump_nm`) and were fused with that jump's
     /// covariance added; these are not counted as rejected.
     pub jumps: u64,
+    /// Windows of telescope innovations whose χ² sum showed the smooth
+    /// torque model drifting (module `drift`); each added the jump
+    /// hypothesis's covariance.
+    pub drifts: u64,
 }
 
 /// Which measurements the χ² gate rejected in the last filter step. A

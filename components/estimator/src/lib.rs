@@ -44,6 +44,7 @@
 
 mod acquisition;
 mod config;
+mod drift;
 mod error;
 mod filter;
 mod gate;

@@ -5,6 +5,7 @@ mod propagate;
 
 use crate::acquisition::reset_line_of_sight;
 use crate::config::{MekfConfig, SensorModel};
+use crate::drift::{innovation_d2, DriftWindow};
 use crate::error::EstimatorError;
 use crate::gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 use crate::inertia::{InertiaKnowledge, N_INERTIA};
@@ -87,6 +88,8 @@ pub struct Mekf {
     jump_cov: SMatrix<f64, N, N>,
     /// The stated inertia uncertainty and the command's torque error per ξ.
     inertia: InertiaKnowledge,
+    /// The telescope's recent normalised innovations (module `drift`).
+    drift: DriftWindow,
     /// Stored wheel momentum, body frame, N·m·s ([`Mekf::set_wheel_momentum`]).
     wheel_momentum_b_nms: Vector3<f64>,
 }
@@ -135,6 +138,10 @@ impl Mekf {
         ];
         let transition =
             Transition::new(&model.inertia_b_kg_m2, &inertia_inv, q_diag, dt_s, cfg.transition_linear_max_rate_rad_s);
+        let drift = DriftWindow::new(
+            cfg.drift_window as usize,
+            chi_square_threshold(2 * cfg.drift_window.max(1), cfg.drift_probability).expect("validated probability"),
+        );
         let jump_cov = jump_covariance(&inertia_inv, cfg.disturbance_jump_nm, cfg.disturbance_jump_ramp_s, 2.0 * dt_s);
         Ok(Self {
             model,
@@ -158,6 +165,7 @@ impl Mekf {
             jump_cov,
             inertia,
             wheel_momentum_b_nms: Vector3::zeros(),
+            drift,
         })
     }
 
@@ -344,11 +352,20 @@ impl Mekf {
     fn fuse_gated_sensor(&mut self, source: Source, dx: &mut SMatrix<f64, N, 1>, row: &Row) -> Option<Fused> {
         let telescope = source == Source::Telescope;
         let (gate_d2, i) = if telescope { (self.gates.telescope_d2, 1) } else { (self.gates.star_tracker_d2, 0) };
-        let mut fused = if telescope && self.in_acquisition_window() {
-            self.fuse_acquiring(dx, row, gate_d2)?
-        } else {
-            fuse_gated(&mut self.p, dx, row, gate_d2)?
-        };
+        let acquiring = telescope && self.in_acquisition_window();
+        if acquiring {
+            self.drift.clear();
+        } else if telescope && self.cfg.disturbance_jump_nm > 0.0 {
+            // A slow drift of the torque model shows in the window first.
+            if self.drift.push(innovation_d2(&self.p, dx, row)?) {
+                // The smallest jump that brings this sample to its mean d²
+                // (2, two angles), at most the configured one.
+                let scale = smallest_jump_scale(&self.p, &self.jump_cov, dx, row, 2.0, 1.0).unwrap_or(1.0);
+                self.p += self.jump_cov * scale;
+                self.rejections.drifts += 1;
+            }
+        }
+        let mut fused = if acquiring { self.fuse_acquiring(dx, row, gate_d2)? } else { fuse_gated(&mut self.p, dx, row, gate_d2)? };
         if fused == Fused::Rejected && self.cfg.disturbance_jump_nm > 0.0 {
             // Outlier or a torque step? The smallest step that explains the
             // sample, up to disturbance_jump_nm (module `jump`).

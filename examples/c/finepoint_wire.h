@@ -8,7 +8,7 @@
 
 #define FP_STOP_TICK UINT64_MAX
 #define FP_HELLO_MAGIC UINT64_C(0x314f4c4c45485046)
-#define FP_CONTRACT_VERSION 2u
+#define FP_CONTRACT_VERSION 3u
 #define FP_ROLE_ESTIMATOR 1u
 #define FP_ROLE_CONTROLLER 2u
 
@@ -139,7 +139,7 @@ _Static_assert(offsetof(fp_command, publish_mono_ns) == 136, "fp_command.publish
 #define FP_HELLO_LAYOUT_HASH UINT64_C(0x5e8b1f0f4f88bdb4)
 typedef struct fp_hello {
     uint64_t magic; /* -, the bytes "FPHELLO1" as a little-endian u64 */
-    uint32_t contract_version; /* -, wire-contract version (2) */
+    uint32_t contract_version; /* -, wire-contract version (3) */
     uint32_t role; /* -, 1 = estimator, 2 = controller */
     uint32_t pid; /* -, the node's process id */
     uint32_t reserved; /* -, always 0 */

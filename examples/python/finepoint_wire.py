@@ -18,7 +18,7 @@ STOP_TICK = 2**64 - 1
 """`tick == u64::MAX` on a node's input: forward a stop message and exit."""
 
 HELLO_MAGIC = int.from_bytes(b"FPHELLO1", "little")
-CONTRACT_VERSION = 2
+CONTRACT_VERSION = 3
 ROLE_ESTIMATOR, ROLE_CONTROLLER = 1, 2
 TYPE_NAME_BYTES = 64
 SERVICE_ROOT = "finepoint/"

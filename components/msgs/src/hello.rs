@@ -11,7 +11,7 @@ use iceoryx2::prelude::ZeroCopySend;
 pub const HELLO_MAGIC: u64 = u64::from_le_bytes(*b"FPHELLO1");
 
 /// `Hello::contract_version`: bumped whenever the wire contract changes.
-pub const CONTRACT_VERSION: u32 = 2;
+pub const CONTRACT_VERSION: u32 = 3;
 
 /// Bytes of a type name in a [`Hello`] (NUL-padded UTF-8).
 pub const TYPE_NAME_BYTES: usize = 64;

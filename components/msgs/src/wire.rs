@@ -65,7 +65,7 @@ wire_layout!(Command, "finepoint::Command::v3", {
 
 wire_layout!(Hello, "finepoint::Hello::v1", {
     magic: u64, "-", "the bytes \"FPHELLO1\" as a little-endian u64";
-    contract_version: u32, "-", "wire-contract version (2)";
+    contract_version: u32, "-", "wire-contract version (3)";
     role: u32, "-", "1 = estimator, 2 = controller";
     pid: u32, "-", "the node's process id";
     reserved: u32, "-", "always 0";

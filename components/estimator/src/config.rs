@@ -141,7 +141,7 @@ pub struct MekfConfig {
     /// cost a little everywhere (mean ratio to Fig. 8 0.851 → 0.876 on the
     /// file's seed); at 0.99999 the two seeds without a torque-rate kink
     /// are as without the test (0.855, 0.857) and the one with kinks
-    /// improves (0.944 → 0.903, worst level 2.66 → 1.30). Allowed (0, 1].
+    /// improves (0.944 → 0.902, worst level 2.66 → 1.34). Allowed (0, 1].
     pub drift_probability: f64,
 }
 

@@ -15,7 +15,10 @@
 //! A consistent filter's normalised innovations d² are χ²-distributed, so
 //! their sum over W samples is χ² with 2W degrees of freedom (two angles
 //! per sample). When the sum exceeds its quantile at the telescope's gate
-//! probability, the smooth model has drifted: the jump hypothesis's
+//! probability, the smooth model has drifted (each sample counts at most
+//! the sample gate's threshold, so one outlier does not trip it: with 2 %
+//! of 30″ outliers on paper-demo the uncapped sum made RMS pointing 0.41″
+//! instead of 0.31″): the jump hypothesis's
 //! covariance is added (the torque and its rate may have moved by up to
 //! `disturbance_jump_nm`, `…/disturbance_jump_ramp_s`), and the window
 //! starts again. This is the windowed-NIS test of manoeuvre detection in

@@ -356,8 +356,9 @@ impl Mekf {
         if acquiring {
             self.drift.clear();
         } else if telescope && self.cfg.disturbance_jump_nm > 0.0 {
-            // A slow drift of the torque model shows in the window first.
-            if self.drift.push(innovation_d2(&self.p, dx, row)?) {
+            // A slow drift of the torque model shows in the window first;
+            // an outlier counts no more than a sample at the gate.
+            if self.drift.push(innovation_d2(&self.p, dx, row)?.min(gate_d2)) {
                 // The smallest jump that brings this sample to its mean d²
                 // (2, two angles), at most the configured one.
                 let scale = smallest_jump_scale(&self.p, &self.jump_cov, dx, row, 2.0, 1.0).unwrap_or(1.0);

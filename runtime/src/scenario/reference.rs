@@ -137,6 +137,8 @@ pub const KEYS: &[KeyDoc] = &[
     k("estimator.acquisition_gate_floor_arcsec", "″", "how much the acquisition window widens the telescope gate, per angle"),
     k("estimator.disturbance_jump_nm", "N·m", "largest torque step the χ² gate may explain a failed sample with before rejecting it (0 off)"),
     k("estimator.disturbance_jump_ramp_s", "s", "ramp time of that step (its torque-rate part is the step over this)"),
+    k("estimator.drift_window", "samples", "slow-drift test: telescope innovations summed over this many samples (0 = off)"),
+    k("estimator.drift_probability", "", "slow-drift test: probability a consistent filter's window passes (χ² with 2 × drift_window degrees of freedom)"),
     k("controller.kind", "", "\"mpc\" (QP on clarabel) or \"lqr\" (infinite-horizon LQR, no QP; horizon, solver and max_iterations then unused)"),
     k("controller.horizon", "ticks", "MPC prediction horizon N, 10–100"),
     k("controller.attitude_ref_arcsec", "″", "Bryson reference of the attitude error across the boresight (body y, z): Q_θ = 1/θ_ref²"),

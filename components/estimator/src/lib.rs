@@ -5,10 +5,14 @@
 //! 3-component error that is reset into the quaternion after every update.
 //! Because an external torque is only observable through the dynamics, the
 //! filter carries the body rate as a state and uses the gyro as a
-//! measurement. Error state (15): `[δθ, δω, δb, δτ, δτ̇]` — attitude, body
-//! rate, gyro bias, external torque and its rate (a random walk),
-//! propagated with the rigid-body model and the commanded torque (which may
-//! switch once inside a period, [`TorqueInput`]).
+//! measurement. Error state (24): `[δθ, δω, δb, δτ, δτ̇, ξ, δm]` — attitude,
+//! body rate, gyro bias, external torque and its rate (a random walk), the
+//! flight model's inertia error ξ (six constants whose prior is the stated
+//! uncertainty, [`InertiaKnowledge`]) and the star tracker's alignment δm to
+//! the telescope — propagated with the rigid-body model (with stored wheel
+//! momentum's gyroscopic term, [`Mekf::set_wheel_momentum`]) and the
+//! commanded torque (which may switch once inside a period,
+//! [`TorqueInput`]), corrected by ξ.
 //! Measurements: gyro (ω + b), star tracker (attitude), telescope (two
 //! line-of-sight angles; a sample flagged invalid is skipped), the star
 //! tracker and the telescope each behind a χ² innovation gate. Joseph-form
@@ -16,7 +20,9 @@
 //! sample (and the first after a loss) sets the line of sight from the
 //! telescope alone, then a widened gate for a minute (`acquisition`). A
 //! sample that fails its gate is tried again under a disturbance-jump
-//! hypothesis (a torque step, `jump`) before it is rejected as an outlier;
+//! hypothesis (a torque step, `jump`) before it is rejected as an outlier,
+//! and a window of telescope innovations re-opens the torque model when it
+//! drifts (`drift`);
 //! Φ and Q_d come from a first-order expansion in the body rate,
 //! precomputed once ([`Transition`]).
 //!

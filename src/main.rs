@@ -10,7 +10,7 @@ use finepoint_runtime::commands::{
 };
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::nodes::NodeError;
-use finepoint_runtime::process::{run_child, watch_signals, ChildError, ExternalOptions, Role, StopSignals};
+use finepoint_runtime::process::{run_child, watch_signals, ChildError, ChildOptions, ExternalOptions, Role, StopSignals};
 use finepoint_runtime::scenario::{parse_overrides, Override};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
 use finepoint_runtime::transport::ipc::WaitStrategy;
@@ -158,6 +158,9 @@ struct NodeArgs {
     /// Ask for the real-time settings and report them before "ready" (passed by `run --realtime`)
     #[arg(long)]
     realtime: bool,
+    /// A paced run's speedup: the controller gives each solve the time left to its command's deadline (passed by `run --mode paced`)
+    #[arg(long)]
+    paced_speedup: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -542,7 +545,15 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 }
             };
             let wait = WaitStrategy::from_spin_us(a.spin_us.min(MAX_SPIN_US));
-            match run_child(role, &a.prefix, wait, a.cpu, a.parent_pid, a.external, a.realtime) {
+            let opts = ChildOptions {
+                wait,
+                cpu: a.cpu,
+                parent_pid: a.parent_pid,
+                external: a.external,
+                realtime: a.realtime,
+                paced_speedup: a.paced_speedup,
+            };
+            match run_child(role, &a.prefix, &opts) {
                 Ok(_) => {}
                 // Told to stop by the scheduler: nothing to report.
                 Err(ChildError::Node(NodeError::Stopped { reason: "SIGINT or SIGTERM", .. })) => {

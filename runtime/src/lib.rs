@@ -17,6 +17,7 @@ pub mod commands;
 pub mod disturbance_campaign;
 pub mod nodes;
 pub mod output;
+pub mod pace;
 pub mod plant_sim;
 pub mod plot;
 pub mod process;

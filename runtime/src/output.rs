@@ -52,6 +52,7 @@ pub struct CsvStream {
     path: PathBuf,
     tmp: PathBuf,
     writer: Option<csv::Writer<std::io::BufWriter<fs::File>>>,
+    rows: u64,
 }
 
 /// A stream dropped without [`CsvStream::finish`] (the run never started:
@@ -68,7 +69,18 @@ impl CsvStream {
     /// Append one row (the header comes from the row type's fields).
     pub fn row<T: Serialize>(&mut self, row: &T) -> Result<(), OutputError> {
         let w = self.writer.as_mut().expect("a stream is open until finish() consumes it");
+        self.rows += 1;
         w.serialize(row).map_err(|source| OutputError::Csv { path: self.path.clone(), source })
+    }
+
+    /// Write `names` as the header when no row was written (serde writes
+    /// the header with the first row only).
+    pub fn header_if_empty(&mut self, names: &[&str]) -> Result<(), OutputError> {
+        let w = self.writer.as_mut().expect("a stream is open until finish() consumes it");
+        match self.rows {
+            0 => w.write_record(names).map_err(|source| OutputError::Csv { path: self.path.clone(), source }),
+            _ => Ok(()),
+        }
     }
 
     /// Flush, sync and rename into place; returns the final path.
@@ -127,7 +139,7 @@ impl OutputDir {
         let path = self.path(name);
         let tmp = self.path(&format!(".{name}.tmp"));
         let file = fs::File::create(&tmp).map_err(|source| OutputError::Write { path: path.clone(), source })?;
-        Ok(CsvStream { path, tmp, writer: Some(csv::Writer::from_writer(std::io::BufWriter::new(file))) })
+        Ok(CsvStream { path, tmp, writer: Some(csv::Writer::from_writer(std::io::BufWriter::new(file))), rows: 0 })
     }
 
     /// Write rows as CSV with a header taken from the row type's fields.

@@ -76,17 +76,13 @@ pub struct ControllerConfig {
     /// own terminal cost) meets every torque bound, it *is* the QP's
     /// solution and is applied without solving the QP (status `fast_path`).
     pub exact_fast_path: bool,
-    /// clarabel's time limit per solve, s (unset: none in lockstep; in
-    /// paced mode the runtime sets it to `solve_time_fraction` × the
-    /// deadline budget). A solve that reaches it falls back to the LQR law,
-    /// counted as a late solve.
+    /// A cap on every solve, s (unset: none). It applies only where the
+    /// caller lends the MPC a clock ([`crate::Mpc::set_solve_clock`]; the
+    /// runtime does so in paced mode only): a solve's budget is then the
+    /// smaller of this and the time the caller gives it to its end, both
+    /// from the solve's own start, and a solve that reaches its budget falls
+    /// back to the LQR law, counted as a late solve.
     pub solve_time_limit_s: Option<f64>,
-    /// Paced mode: the share of the deadline budget (`[timing]
-    /// deadline_fraction` × the wall-clock period) the solve may take
-    /// (default 0.5: the rest is for the estimator, the hops, and the one
-    /// iteration a solve may overrun by — clarabel checks the limit after
-    /// each iteration).
-    pub solve_time_fraction: f64,
     /// Reaction wheels, 4-wheel sets: the bias speed the null-space term
     /// drives every wheel towards (wheel j to sign(n_j)·bias), rpm (default
     /// 1000, 20 % of the RW400's 5000 rpm: far from the zero crossing, 80 %
@@ -121,7 +117,6 @@ impl Default for ControllerConfig {
             accept_almost_solved: true,
             exact_fast_path: false,
             solve_time_limit_s: None,
-            solve_time_fraction: 0.5,
             wheel_bias_speed_rpm: 1000.0,
             wheel_null_gain_per_s: 0.1,
             wheel_null_torque_fraction: 0.05,
@@ -142,7 +137,6 @@ impl ControllerConfig {
         if let Some(t) = self.solve_time_limit_s {
             in_range("solve_time_limit_s", t, 1e-9, 3600.0)?;
         }
-        in_range("solve_time_fraction", self.solve_time_fraction, 1e-6, 1.0)?;
         in_range("wheel_bias_speed_rpm", self.wheel_bias_speed_rpm, 0.0, 100_000.0)?;
         in_range("wheel_null_gain_per_s", self.wheel_null_gain_per_s, 0.0, 10.0)?;
         in_range("wheel_null_torque_fraction", self.wheel_null_torque_fraction, 0.0, 0.5)?;

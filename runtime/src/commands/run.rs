@@ -5,8 +5,8 @@ use crate::output::OutputDir;
 use crate::plot::RefLine;
 use crate::record::{LogHeader, LogWriter};
 use crate::run_report::{
-    controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, LosTrace, Processes, RunStats, RunSummary,
-    TickMetrics, TrajectoryWriter,
+    controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, LosTrace, MissesWriter, Processes, RunStats,
+    RunSummary, TickMetrics, TrajectoryWriter,
 };
 use crate::scenario::{load_scenario_with, ApplyCommand, Scenario};
 pub use crate::scheduler::Transport;
@@ -136,6 +136,16 @@ pub fn check_mode(scn: &Scenario, mode: Mode) -> Result<(), CommandError> {
             scn.clock.period_s / lo
         )));
     }
+    let pace = crate::pace::Pace::new(scn, speedup);
+    if pace.margin_ns >= pace.deadline_ns {
+        return Err(CommandError::Usage(format!(
+            "scenario {:?}: `timing.publish_margin_s` = {} s leaves no time before the deadline, {} s after each release (timing.deadline_fraction × the wall-clock period {} s); make it smaller",
+            scn.name,
+            scn.timing.publish_margin_s,
+            pace.deadline_ns as f64 * 1e-9,
+            pace.period_ns as f64 * 1e-9
+        )));
+    }
     Ok(())
 }
 
@@ -153,14 +163,6 @@ pub fn execute_partial(
     on_tick: TickSink<'_>,
 ) -> Result<(RunOutcome, Option<RunError>), CommandError> {
     check_mode(scn, mode)?;
-    let paced;
-    let scn = match with_solve_time_limit(scn, mode) {
-        Some(s) => {
-            paced = s;
-            &paced
-        }
-        None => scn,
-    };
     let mut stats = new_stats(scn, mode, measured_from_s);
     let mut feed = |r: &TickRecord| {
         let m = stats.push(r);
@@ -185,22 +187,6 @@ pub fn execute_partial(
         }
     }
     Ok((o, outcome.failure))
-}
-
-/// In paced mode, `scn` with `[controller] solve_time_limit_s` set (when
-/// the file leaves it out) to `solve_time_fraction` × the deadline budget,
-/// so that a late solve falls back to LQR instead of missing the deadline;
-/// `None` when nothing changes. The children get it with the scenario.
-pub(crate) fn with_solve_time_limit(scn: &Scenario, mode: Mode) -> Option<Scenario> {
-    let budget_ns = mode.deadline_budget_ns(scn);
-    if !matches!(mode, Mode::Paced { .. }) || scn.controller.solve_time_limit_s.is_some() || budget_ns == 0 {
-        return None;
-    }
-    let mut s = scn.clone();
-    // Never below the key's own floor (1 ns), which a tiny fraction at a
-    // high --speedup could reach.
-    s.controller.solve_time_limit_s = Some((budget_ns as f64 * 1e-9 * scn.controller.solve_time_fraction).max(1e-9));
-    Some(s)
 }
 
 /// As [`execute_with`] (lockstep), with the estimator and controller called
@@ -353,6 +339,12 @@ fn print_summary(s: &RunSummary) {
             "  controller                QP solved {}  almost solved {}  failed → LQR fallback {}  solve p50 {:.1} µs  p99 {:.1} µs  max {:.1} µs",
             m.solved, m.almost_solved, m.fallbacks, m.solve_us.p50, m.solve_us.p99, m.solve_us.max
         );
+        if let Some(b) = &m.solve_budget_us {
+            println!(
+                "  late solve → LQR fallback {}  (solve budget p50 {:.1} µs, min {:.1} µs; slowest solve {:.1} µs)",
+                m.late_solve_fallbacks, b.p50, b.min, m.solve_us.max
+            );
+        }
     }
     if m.no_estimate > 0 {
         println!("  no valid estimate         {} ticks (zero torque until the filter had one)", m.no_estimate);
@@ -366,6 +358,12 @@ fn print_summary(s: &RunSummary) {
         "  innovation gate           rejected telescope {}  star tracker {}  (outliers injected {})",
         e.rejected.telescope, e.rejected.star_tracker, e.telescope_outliers_injected
     );
+    if e.estimate_late + e.estimate_never_arrived > 0 {
+        println!(
+            "  estimates not in time     {} arrived late (counted), {} never arrived (left out of the estimator's figures)",
+            e.estimate_late, e.estimate_never_arrived
+        );
+    }
     println!(
         "  processes                 scheduler {}  estimator {}  controller {}",
         s.processes.scheduler, s.processes.estimator, s.processes.controller
@@ -387,7 +385,11 @@ fn print_summary(s: &RunSummary) {
     }
     let d = &s.deadline;
     if d.budget_ns > 0 {
-        println!("  deadline                  budget {:.1} µs  misses {}", d.budget_ns as f64 / 1e3, d.misses);
+        println!(
+            "  deadline                  budget {:.1} µs after each scheduled release  misses {}",
+            d.budget_ns as f64 / 1e3,
+            d.misses
+        );
         if d.misses > 0 {
             let listed: Vec<String> = d.missed_ticks_first.iter().map(u64::to_string).collect();
             let more = if d.misses as usize > listed.len() { ", …" } else { "" };
@@ -399,10 +401,31 @@ fn print_summary(s: &RunSummary) {
                 d.never_arrived
             );
         }
+        print_blame(&d.blame);
     } else {
         println!("  deadline                  none (lockstep waits for every command)");
     }
     println!("  digest                    {}", s.digest);
+}
+
+/// The blame lines of the text summary: per class of late tick, the
+/// dominant cause and how many ticks each cause dominated.
+fn print_blame(b: &crate::run_report::BlameSummary) {
+    use crate::run_report::CAUSES;
+    for (name, c) in b.classes() {
+        let Some(dominant) = c.dominant else { continue };
+        let split: Vec<String> = CAUSES
+            .iter()
+            .filter(|k| c.dominant_ticks.get(**k) > 0)
+            .map(|k| format!("{} {}", k.words(), c.dominant_ticks.get(*k)))
+            .collect();
+        println!(
+            "    blame: {name:<21}{} ticks, dominant cause {} (ticks dominated: {})",
+            c.ticks,
+            dominant.words(),
+            split.join(", ")
+        );
+    }
 }
 
 /// The `realtime` lines of the text summary.
@@ -445,6 +468,8 @@ pub fn create_log(path: &std::path::Path, scn: &Scenario, transport: &str, mode:
 pub struct RunFiles {
     out: OutputDir,
     trajectory: TrajectoryWriter,
+    /// misses.csv (paced runs only).
+    misses: Option<MissesWriter>,
     log: Option<LogWriter>,
 }
 
@@ -461,19 +486,26 @@ impl RunFiles {
             Some(path) => Some(create_log(path, scn, transport, mode)?),
             None => None,
         };
-        Ok(Self { trajectory: TrajectoryWriter::create(&out)?, out, log })
+        let misses = match mode {
+            Mode::Paced { .. } => Some(MissesWriter::create(&out)?),
+            Mode::Lockstep => None,
+        };
+        Ok(Self { trajectory: TrajectoryWriter::create(&out)?, misses, out, log })
     }
 
     /// Take one finished tick.
     pub fn push(&mut self, r: &TickRecord, m: &TickMetrics) -> Result<(), RunError> {
         self.trajectory.push(r, m).map_err(|e| RunError::Record(e.to_string()))?;
+        if let Some(w) = self.misses.as_mut() {
+            w.push(r, m).map_err(|e| RunError::Record(e.to_string()))?;
+        }
         match self.log.as_mut() {
             Some(w) => w.write_tick(r).map_err(|e| RunError::Record(e.to_string())),
             None => Ok(()),
         }
     }
 
-    /// Finish trajectory.csv and the log, write pointing.svg,
+    /// Finish trajectory.csv, misses.csv and the log, write pointing.svg,
     /// latency.{hgrm,svg} and summary.json; returns every path written.
     pub fn finish(self, o: &RunOutcome) -> Result<Vec<PathBuf>, CommandError> {
         let scn = &o.scenario;
@@ -494,6 +526,9 @@ impl RunFiles {
             latency.write_svg(&self.out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
             self.out.write_json("summary.json", &o.summary)?,
         ];
+        if let Some(m) = self.misses {
+            written.push(m.finish()?);
+        }
         if let Some(w) = wheels {
             let title = format!("{}: reaction-wheel speeds, {} ticks", scn.name, o.summary.ticks);
             written.push(w.plot(&title, scn.actuator.wheels.speed_limit_rpm, &self.out)?);
@@ -537,9 +572,6 @@ pub fn run(r: &RunRequest) -> Result<(), CommandError> {
     let scn = load_scenario_with(&r.scenario, &r.overrides)?;
     let out = OutputDir::create(r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scn.name)))?;
     check_mode(&scn, r.mode)?;
-    // The paced solve time limit goes into the scenario before the log's
-    // header is written, so the header says what the run used.
-    let scn = with_solve_time_limit(&scn, r.mode).unwrap_or(scn);
     let mut files = RunFiles::create(out, r.record.as_deref(), &scn, r.transport.name(), r.mode)?;
     let got = crate::process::realtime::apply(r.realtime);
     let (mut o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;

@@ -14,8 +14,17 @@
 //! by the flight model's [`WheelCommander`], so that
 //! −Σ τ_j a_j + m × B̃ = `torque_b_nm`; with the ideal torquer both stay 0
 //! and the Command is what it was without wheels.
+//!
+//! In a paced run ([`ControllerNode::with_pace`]) each solve must end by its
+//! command's deadline less the publish margin ([`SolveDeadline`]), on
+//! CLOCK_MONOTONIC lent to the MPC; a solve that reaches that budget, counted
+//! from its own start, falls back to the LQR law (status `late_fallback`).
+//! Without a pace (lockstep, direct calls) nothing is timed against a budget.
 
+use super::deadline::{MonotonicClock, SolveDeadline};
+use crate::pace::Pace;
 use crate::scenario::Scenario;
+use crate::transport::monotonic_ns;
 use finepoint_controller::wheels::WheelCommander;
 use finepoint_controller::{ControlInput, ControllerKind, Lqr, Mpc, MpcError, MpcStatus, PointingModel};
 use finepoint_msgs::{status, Command, Estimate};
@@ -40,6 +49,8 @@ pub struct ControllerNode {
     delay_every: u64,
     /// Allocation and momentum dumping (reaction wheels only).
     wheels: Option<WheelCommander>,
+    /// The paced schedule (None: no solve budget).
+    deadline: Option<SolveDeadline>,
 }
 
 impl ControllerNode {
@@ -67,7 +78,19 @@ impl ControllerNode {
             delay: std::time::Duration::from_secs_f64(scn.timing.controller_delay_s),
             delay_every: scn.timing.controller_delay_every,
             wheels,
+            deadline: None,
         })
+    }
+
+    /// Pace the node: from now on each MPC solve must end by its command's
+    /// deadline less the publish margin, on CLOCK_MONOTONIC (the budget is
+    /// kept by the MPC with that clock lent to it).
+    pub fn with_pace(mut self, pace: Pace) -> Self {
+        if let Law::Mpc(m) = &mut self.law {
+            m.set_solve_clock(std::sync::Arc::new(MonotonicClock));
+        }
+        self.deadline = Some(SolveDeadline::new(pace));
+        self
     }
 
     /// The LQR law inside (the MPC's terminal cost and fallback, or the law
@@ -136,11 +159,13 @@ impl ControllerNode {
                 torque_rate_hat_b_nm_s: Vector3::from(e.torque_rate_b_nm_s),
             },
         );
+        let end_by = self.deadline.as_mut().map(|d| d.solve_end_by_ns(e.tick, e.received_mono_ns, monotonic_ns()));
         let solve_start = Instant::now();
         let torque = match &mut self.law {
             Law::Mpc(mpc) => {
-                let out = mpc.control(&inp);
-                cmd.solve_ns = solve_start.elapsed().as_nanos() as u64;
+                let out = mpc.control_by(&inp, end_by);
+                // The budget's own clock when it kept one (the verdict's time).
+                cmd.solve_ns = out.solve_ns.unwrap_or_else(|| solve_start.elapsed().as_nanos() as u64);
                 cmd.iterations = out.iterations;
                 (cmd.status, cmd.fallback) = match out.status {
                     MpcStatus::Solved => (status::SOLVED, 0),

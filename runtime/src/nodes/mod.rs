@@ -4,10 +4,12 @@
 //! a node to forward it and stop.
 
 mod controller;
+mod deadline;
 mod estimator;
 mod run_loop;
 
 pub use controller::ControllerNode;
+pub use deadline::{MonotonicClock, SolveDeadline};
 pub use estimator::{sensor_model, EstimatorNode};
 pub use run_loop::{run_node, NodeError, NodeWatch, Ticked, NODE_SLICE};
 

@@ -7,6 +7,7 @@
 //! node created.
 
 use crate::nodes::{poison, run_node, ControllerNode, EstimatorNode, NodeError, NodeWatch};
+use crate::pace::Pace;
 use crate::scenario::{parse_scenario, ScenarioError};
 use crate::transport::ipc::{IpcNode, IpcPublisher, WaitStrategy};
 use crate::transport::TransportError;
@@ -60,23 +61,31 @@ fn stop_flag() -> Result<std::sync::Arc<AtomicBool>, ChildError> {
 /// How long a node waits for input before deciding the scheduler is gone.
 const IDLE_LIMIT: Duration = Duration::from_secs(60);
 
-/// Serve as `role` under `prefix`; `parent_pid` is the scheduler's pid (the
-/// node stops when it is no longer its parent). With `external` the node
-/// was started by someone else for `run --external`: it announces itself
-/// with a Hello instead of the "ready" line and watches the scheduler's pid
-/// (from the prefix) instead of its parent. With `realtime` the node asks
-/// for the `--realtime` settings ([`super::realtime::apply`]) and reports
-/// what it got on a `realtime {json}` line before "ready" (on stderr when
-/// external).
-pub fn run_child(
-    role: Role,
-    prefix: &str,
-    wait: WaitStrategy,
-    cpu: Option<usize>,
-    parent_pid: Option<u32>,
-    external: bool,
-    realtime: bool,
-) -> Result<u64, ChildError> {
+/// How a node process was started (`finepoint node …`'s options).
+#[derive(Debug, Clone, Copy)]
+pub struct ChildOptions {
+    /// How the node waits for input.
+    pub wait: WaitStrategy,
+    /// The CPU to pin the process to.
+    pub cpu: Option<usize>,
+    /// The scheduler's pid: the node stops when it is no longer its parent.
+    pub parent_pid: Option<u32>,
+    /// Started by someone else for `run --external`: announce with a Hello
+    /// instead of the "ready" line, and watch the scheduler's pid (from the
+    /// prefix) instead of the parent.
+    pub external: bool,
+    /// Ask for the `--realtime` settings ([`super::realtime::apply`]) and
+    /// report what was got on a `realtime {json}` line before "ready" (on
+    /// stderr when external).
+    pub realtime: bool,
+    /// A paced run's speedup (`--paced-speedup`): the controller then gives
+    /// each solve the time left to its command's deadline ([`Pace`]).
+    pub paced_speedup: Option<f64>,
+}
+
+/// Serve as `role` under `prefix`, as `opts` say, until the stop tick.
+pub fn run_child(role: Role, prefix: &str, opts: &ChildOptions) -> Result<u64, ChildError> {
+    let ChildOptions { wait, cpu, parent_pid, external, realtime, paced_speedup } = *opts;
     let stop = stop_flag()?;
     let peer_pid = if external { super::parse_prefix(prefix).map(|(_, pid)| pid) } else { None };
     let watch = NodeWatch { idle_limit: IDLE_LIMIT, stop: Some(&stop), parent_pid, peer_pid };
@@ -116,6 +125,9 @@ pub fn run_child(
         }
         Role::Controller => {
             let mut node = ControllerNode::from_scenario(&scn).map_err(|e| ChildError::Build(e.to_string()))?;
+            if let Some(speedup) = paced_speedup {
+                node = node.with_pace(Pace::new(&scn, speedup));
+            }
             let ipc = IpcNode::new(prefix, "controller")?;
             let mut sub = ipc.subscriber::<Estimate>("estimate", wait)?;
             let mut pubs = [ipc.publisher::<Command>("command")?];

@@ -15,7 +15,7 @@ mod spawn;
 mod stale;
 
 pub use affinity::{allowed_cpus, online_cpus, pin_current_thread, placement};
-pub use child::{run_child, ChildError, Role};
+pub use child::{run_child, ChildError, ChildOptions, Role};
 pub use cleanup::{prefix_files, remove_prefix_files, unique_prefix, PrefixGuard};
 pub use emergency::emergency_cleanup;
 pub use external::{

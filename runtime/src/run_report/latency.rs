@@ -34,13 +34,14 @@ pub struct Percentiles {
 /// Deadline accounting (paced mode; budget 0 in lockstep).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct DeadlineSummary {
-    /// Deadline after tick release, ns.
+    /// Deadline after each tick's scheduled release, ns.
     pub budget_ns: u64,
     /// Ticks whose command missed the deadline (last command held).
     pub misses: u64,
     /// Missed commands that did arrive later (timestamped on arrival).
     pub late_arrivals: u64,
-    /// Worst lateness past the deadline of a command that arrived late, ns (0 if none).
+    /// Worst lateness of a command that arrived late, past its deadline
+    /// (its tick's scheduled release plus `budget_ns`), ns (0 if none).
     pub worst_overrun_ns: u64,
     /// Missed commands that never arrived (misses − late_arrivals).
     pub never_arrived: u64,
@@ -126,7 +127,9 @@ impl Latency {
             if late_ns > 0 {
                 // The command came after its deadline: its lateness and its loop time count.
                 self.deadline.late_arrivals += 1;
-                let over = late_ns.saturating_sub(t.release_mono_ns.saturating_add(self.deadline.budget_ns));
+                // Past the tick's own deadline (the scheduled release plus
+                // the budget), however late the release itself was.
+                let over = late_ns.saturating_sub(t.deadline_mono_ns);
                 put(h, "overrun", over);
                 self.deadline.worst_overrun_ns = self.deadline.worst_overrun_ns.max(over);
                 rec(h, "end_to_end", late_ns, t.release_mono_ns);

@@ -1,30 +1,88 @@
-//! Per-tick pointing and knowledge metrics from truth and estimate.
+//! Per-tick pointing and knowledge metrics from truth and estimate. The
+//! knowledge metrics exist only for a tick with an estimate of its own
+//! ([`estimate_status`]): a stand-in for an estimate that never arrived,
+//! or one the filter marked not valid yet, gives zeros that no statistic
+//! counts, never numbers computed from an identity quaternion and a zero
+//! covariance.
 
+use super::blame::TickBlame;
 use crate::scheduler::TickRecord;
 use finepoint_plant::frames::{attitude_error_rad, quat_from_wxyz};
 use finepoint_sensors::telescope::los_angles_rad;
 use nalgebra::{SMatrix, UnitQuaternion, Vector3};
 
+/// What a tick's estimate is: trajectory.csv's `estimate_status` codes.
+pub mod estimate_status {
+    /// The estimator's estimate for this tick, in time.
+    pub const ON_TIME: u32 = 0;
+    /// The estimator's estimate for this tick, arrived after the scheduler
+    /// stopped waiting for it (paced mode; the command was held): real
+    /// values, counted in the statistics.
+    pub const LATE: u32 = 1;
+    /// No estimate for this tick ever reached the scheduler (paced mode):
+    /// the knowledge columns are 0 and no statistic counts the tick.
+    pub const NEVER_ARRIVED: u32 = 2;
+    /// The estimate arrived but the filter had no valid estimate yet
+    /// (valid = 0): as for `NEVER_ARRIVED`.
+    pub const NOT_VALID: u32 = 3;
+
+    /// The code's name.
+    pub fn name(code: u32) -> &'static str {
+        match code {
+            ON_TIME => "on_time",
+            LATE => "late",
+            NEVER_ARRIVED => "never_arrived",
+            NOT_VALID => "not_valid",
+            _ => "unknown",
+        }
+    }
+}
+
 /// Metrics of one tick.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TickMetrics {
+    /// What the tick's estimate is ([`estimate_status`]).
+    pub estimate_status: u32,
+    /// Where the time went, for a late or missed tick (paced mode).
+    pub blame: Option<TickBlame>,
     /// True attitude error relative to the target, body frame, rad.
     pub attitude_err_true_rad: Vector3<f64>,
-    /// Estimated attitude error relative to the target, rad.
+    /// Estimated attitude error relative to the target, rad (0 without an estimate).
     pub attitude_err_est_rad: Vector3<f64>,
     /// True line-of-sight error (boresight to target), rad.
     pub los_err_rad: f64,
     /// True line-of-sight angles [about z, about −y] of the target, rad.
     pub los_angles_rad: [f64; 2],
-    /// Knowledge error: true attitude relative to the estimate, body frame, rad.
+    /// Knowledge error: true attitude relative to the estimate, body frame,
+    /// rad (0 without an estimate).
     pub knowledge_err_rad: Vector3<f64>,
-    /// Normalised estimation error squared over the 15 error states.
+    /// Normalised estimation error squared over the 15 error states (0
+    /// without an estimate).
     pub nees: f64,
-    /// NEES of the attitude block alone.
+    /// NEES of the attitude block alone (0 without an estimate).
     pub nees_attitude: f64,
 }
 
-/// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for τ̇).
+impl TickMetrics {
+    /// Whether the tick has an estimate of its own (on time or late).
+    pub fn has_estimate(&self) -> bool {
+        matches!(self.estimate_status, estimate_status::ON_TIME | estimate_status::LATE)
+    }
+}
+
+/// The `estimate_status` code of tick `r`.
+pub fn estimate_status_of(r: &TickRecord) -> u32 {
+    let t = &r.timing;
+    match () {
+        _ if t.estimate_missing && !t.estimate_late => estimate_status::NEVER_ARRIVED,
+        _ if r.estimate.valid == 0 => estimate_status::NOT_VALID,
+        _ if t.estimate_late => estimate_status::LATE,
+        _ => estimate_status::ON_TIME,
+    }
+}
+
+/// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for
+/// τ̇); no blame (the running statistics add it).
 pub fn tick_metrics(
     r: &TickRecord,
     q_target: &UnitQuaternion<f64>,
@@ -32,9 +90,23 @@ pub fn tick_metrics(
     prev_disturbance: Option<Vector3<f64>>,
     dt_s: f64,
 ) -> TickMetrics {
-    let q_est = quat_from_wxyz(r.estimate.q_bn);
     let s_b = r.truth.q_bn.inverse_transform_vector(target_n);
     let los_err_rad = (s_b.y.hypot(s_b.z)).atan2(s_b.x);
+    let truth_only = TickMetrics {
+        estimate_status: estimate_status_of(r),
+        blame: None,
+        attitude_err_true_rad: attitude_error_rad(q_target, &r.truth.q_bn),
+        attitude_err_est_rad: Vector3::zeros(),
+        los_err_rad,
+        los_angles_rad: los_angles_rad(&s_b),
+        knowledge_err_rad: Vector3::zeros(),
+        nees: 0.0,
+        nees_attitude: 0.0,
+    };
+    if !truth_only.has_estimate() {
+        return truth_only;
+    }
+    let q_est = quat_from_wxyz(r.estimate.q_bn);
     let dtheta = attitude_error_rad(&q_est, &r.truth.q_bn);
     let tau_rate = prev_disturbance.map(|p| (r.truth.disturbance_b_nm - p) / dt_s).unwrap_or_default();
     let est = &r.estimate;
@@ -54,12 +126,10 @@ pub fn tick_metrics(
     let pa = p.fixed_view::<3, 3>(0, 0).into_owned();
     let nees_attitude = pa.cholesky().map(|c| dtheta.dot(&c.solve(&dtheta))).unwrap_or(f64::NAN);
     TickMetrics {
-        attitude_err_true_rad: attitude_error_rad(q_target, &r.truth.q_bn),
         attitude_err_est_rad: attitude_error_rad(q_target, &q_est),
-        los_err_rad,
-        los_angles_rad: los_angles_rad(&s_b),
         knowledge_err_rad: dtheta,
         nees,
         nees_attitude,
+        ..truth_only
     }
 }

@@ -1,9 +1,12 @@
 //! What a closed-loop run reports: per-tick metrics, the summary, the
 //! trajectory CSV, the pointing plot, and the determinism digest.
 
+mod blame;
+mod blame_summary;
 mod digest;
 mod latency;
 mod metrics;
+mod misses;
 mod resolved;
 mod span_trace;
 mod stats;
@@ -11,14 +14,17 @@ mod summary;
 mod trajectory;
 mod wheel_stats;
 
+pub use blame::{Blamer, Cause, MissClass, Spans, TickBlame, CAUSES};
+pub use blame_summary::{BlameSummary, ClassBlame, PerCause};
 pub use digest::{digest_log, Digester};
 pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
-pub use metrics::{tick_metrics, TickMetrics};
+pub use metrics::{estimate_status, estimate_status_of, tick_metrics, TickMetrics};
+pub use misses::{MissRow, MissesWriter, MISSES_COLUMNS};
 pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
 pub use summary::{
-    FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected, RunSummary,
-    SensorsSummary, SolveTimes, TelescopeSummary,
+    BudgetUs, DeadlineReport, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes, Rejected,
+    RunSummary, SensorsSummary, SolveTimes, TelescopeSummary,
 };
 pub use trajectory::{
     LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, WheelColumns, MAX_LOS_POINTS, MAX_POINTING_POINTS,

@@ -3,9 +3,11 @@
 //! not grow with its length. The summary, a campaign trial's metrics, the
 //! latency histograms and the determinism digest are all read from here.
 
+use super::blame::Blamer;
+use super::blame_summary::BlameSummary;
 use super::digest::Digester;
 use super::latency::Latency;
-use super::metrics::{tick_metrics, TickMetrics};
+use super::metrics::{estimate_status, tick_metrics, TickMetrics};
 use crate::scenario::Scenario;
 use crate::scheduler::TickRecord;
 use finepoint_msgs::{rejected, status};
@@ -76,7 +78,8 @@ pub struct Window {
     pub max_los_rad: f64,
     /// 3-axis attitude error norm, rad.
     pub attitude_3axis_rad: Rms,
-    /// Line-of-sight knowledge error (the two cross-boresight axes), rad.
+    /// Line-of-sight knowledge error (the two cross-boresight axes), rad,
+    /// over the ticks with an estimate of their own.
     pub los_knowledge_rad: Rms,
 }
 
@@ -101,7 +104,9 @@ impl Window {
         self.los_rad.add(m.los_err_rad);
         self.max_los_rad = self.max_los_rad.max(m.los_err_rad);
         self.attitude_3axis_rad.add(m.attitude_err_true_rad.norm());
-        self.los_knowledge_rad.add(m.knowledge_err_rad.y.hypot(m.knowledge_err_rad.z));
+        if m.has_estimate() {
+            self.los_knowledge_rad.add(m.knowledge_err_rad.y.hypot(m.knowledge_err_rad.z));
+        }
     }
 }
 
@@ -130,6 +135,10 @@ pub struct Counts {
     pub star_tracker_recovered: u64,
     /// Telescope samples that carried an injected outlier (truth).
     pub telescope_outliers: u64,
+    /// Ticks whose estimate arrived after the scheduler stopped waiting (paced).
+    pub estimate_late: u64,
+    /// Ticks whose estimate never arrived (paced).
+    pub estimate_never_arrived: u64,
 }
 
 /// When the line-of-sight error last came below a threshold to stay.
@@ -184,16 +193,29 @@ pub struct RunStats {
     pub counts: Counts,
     /// Solve time around the controller call, ns.
     pub solve_ns: Histogram<u64>,
+    /// Paced mode: each answered tick's solve budget as the scheduler
+    /// reckons it — from the estimate's arrival at the controller to the
+    /// command's deadline less `timing.publish_margin_s`, at most
+    /// `controller.solve_time_limit_s` — ns.
+    pub solve_budget_ns: Histogram<u64>,
+    /// `timing.publish_margin_s`, ns.
+    margin_ns: u64,
+    /// `controller.solve_time_limit_s`, ns (u64::MAX: none).
+    cap_ns: u64,
     /// Interior-point iterations.
     pub iterations: Histogram<u64>,
-    /// 15-state NEES.
+    /// 15-state NEES, over the ticks with an estimate of their own.
     pub nees: FiniteMean,
-    /// Attitude-block NEES.
+    /// Attitude-block NEES, over the same ticks.
     pub nees_attitude: FiniteMean,
     /// The determinism digest.
     pub digest: Digester,
     /// Latency histograms and deadline accounting.
     pub latency: Latency,
+    /// Splits late and missed ticks by cause.
+    blamer: Blamer,
+    /// The blame of late and missed ticks, by class.
+    pub blame: BlameSummary,
     /// Reaction wheels only: speeds, zero crossings, saturation, momentum.
     pub wheels: Option<super::wheel_stats::WheelStats>,
 }
@@ -220,19 +242,29 @@ impl RunStats {
             max_abs_torque_nm: 0.0,
             counts: Counts::default(),
             solve_ns: Histogram::new(3).expect("3 significant figures is valid"),
+            solve_budget_ns: Histogram::new(3).expect("3 significant figures is valid"),
+            margin_ns: (scn.timing.publish_margin_s * 1e9).round() as u64,
+            cap_ns: scn.controller.solve_time_limit_s.map_or(u64::MAX, |s| (s * 1e9).round() as u64),
             iterations: Histogram::new(3).expect("3 significant figures is valid"),
             nees: FiniteMean::default(),
             nees_attitude: FiniteMean::default(),
             digest: Digester::default(),
             latency,
+            blamer: Blamer::default(),
+            blame: BlameSummary::default(),
             wheels: (scn.actuator.kind == crate::scenario::ActuatorKind::ReactionWheels)
                 .then(super::wheel_stats::WheelStats::default),
         }
     }
 
-    /// Add one finished tick (in tick order); returns its metrics.
+    /// Add one finished tick (in tick order); returns its metrics (with
+    /// the blame of a late or missed tick).
     pub fn push(&mut self, r: &TickRecord) -> TickMetrics {
-        let m = tick_metrics(r, &self.q_target, &self.target_n, self.prev_disturbance_b_nm, self.period_s);
+        let mut m = tick_metrics(r, &self.q_target, &self.target_n, self.prev_disturbance_b_nm, self.period_s);
+        m.blame = self.blamer.split(r);
+        if let Some(b) = &m.blame {
+            self.blame.add(b);
+        }
         self.prev_disturbance_b_nm = Some(r.truth.disturbance_b_nm);
         self.ticks += 1;
         let t_ns = r.sample.t_ns;
@@ -254,6 +286,11 @@ impl RunStats {
         self.los_substep_sq_sum_rad2 += r.interval.los_err_sq_mean_rad2;
         self.max_abs_torque_nm = r.command.torque_b_nm.iter().fold(self.max_abs_torque_nm, |a, v| a.max(v.abs()));
         self.solve_ns.record(r.command.solve_ns.max(1)).ok();
+        let (t, c) = (&r.timing, &r.command);
+        if t.deadline_mono_ns > 0 && !t.missed && c.received_mono_ns > 0 {
+            let budget = t.deadline_mono_ns.saturating_sub(self.margin_ns).saturating_sub(c.received_mono_ns);
+            self.solve_budget_ns.record(budget.min(self.cap_ns).max(1)).ok();
+        }
         self.iterations.record(u64::from(r.command.iterations)).ok();
         let c = &mut self.counts;
         match r.command.status {
@@ -271,8 +308,12 @@ impl RunStats {
         c.telescope_recovered += bit(rejected::TELESCOPE_RECOVERED);
         c.star_tracker_recovered += bit(rejected::STAR_TRACKER_RECOVERED);
         c.telescope_outliers += u64::from(r.truth.telescope_outlier);
-        self.nees.add(m.nees);
-        self.nees_attitude.add(m.nees_attitude);
+        c.estimate_late += u64::from(m.estimate_status == estimate_status::LATE);
+        c.estimate_never_arrived += u64::from(m.estimate_status == estimate_status::NEVER_ARRIVED);
+        if m.has_estimate() {
+            self.nees.add(m.nees);
+            self.nees_attitude.add(m.nees_attitude);
+        }
         self.digest.push(&r.sample, &r.estimate, &r.command);
         self.latency.record(r);
         m

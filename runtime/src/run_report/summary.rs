@@ -24,10 +24,16 @@ pub struct MpcSummary {
     pub almost_solved: u64,
     /// Ticks that fell back to LQR after a failed solve.
     pub fallbacks: u64,
-    /// Ticks whose solve reached its time limit (`solve_time_limit_s`) and
-    /// fell back to LQR — a late solve, not a failed one.
+    /// Ticks whose solve reached its budget and fell back to LQR — a late
+    /// solve, not a failed one (paced mode only).
     pub late_solve_fallbacks: u64,
-    /// clarabel's time limit per solve that applied, s (null: none).
+    /// Paced mode: the solve budgets of the answered ticks as the scheduler
+    /// reckons them (from the estimate's arrival at the controller to the
+    /// command's deadline less `timing.publish_margin_s`, at most
+    /// `solve_time_limit_s`), µs (null in lockstep: no budget).
+    pub solve_budget_us: Option<BudgetUs>,
+    /// `[controller] solve_time_limit_s`: the cap on every paced solve, s
+    /// (null: none).
     pub solve_time_limit_s: Option<f64>,
     /// `[controller] exact_fast_path`: whether the QP was skipped on ticks
     /// where the unconstrained optimum met every bound.
@@ -45,14 +51,26 @@ pub struct MpcSummary {
     pub iterations_p50: f64,
 }
 
+/// Solve budgets, µs.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BudgetUs {
+    /// Median.
+    pub p50: f64,
+    /// Smallest.
+    pub min: f64,
+}
+
 /// Estimator consistency.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct EstimatorSummary {
-    /// Mean 15-state NEES (expected 15 for a consistent filter).
+    /// Mean 15-state NEES (expected 15 for a consistent filter), over the
+    /// ticks with an estimate of their own (trajectory.csv
+    /// `estimate_status` 0 or 1).
     pub nees_mean: f64,
     /// Mean attitude-block NEES (expected 3).
     pub nees_attitude_mean: f64,
-    /// RMS line-of-sight knowledge error after the settling time, arcsec.
+    /// RMS line-of-sight knowledge error after the settling time, over the
+    /// ticks with an estimate of their own, arcsec.
     pub rms_los_knowledge_settled_arcsec: f64,
     /// Measurements the χ² innovation gate rejected, by sensor.
     pub rejected: Rejected,
@@ -61,6 +79,12 @@ pub struct EstimatorSummary {
     pub gate_recovered: Rejected,
     /// Telescope samples that carried an injected outlier (truth).
     pub telescope_outliers_injected: u64,
+    /// Paced mode: ticks whose estimate arrived after the scheduler stopped
+    /// waiting for it (their values are the estimator's own, counted).
+    pub estimate_late: u64,
+    /// Paced mode: ticks whose estimate never arrived (left out of every
+    /// estimator statistic).
+    pub estimate_never_arrived: u64,
 }
 
 /// Rejections by sensor.
@@ -157,11 +181,28 @@ pub struct RunSummary {
     pub realtime: crate::process::realtime::RealtimeSummary,
     /// Latency histograms by name.
     pub latency: std::collections::BTreeMap<String, super::Percentiles>,
-    /// Deadline accounting.
-    pub deadline: super::DeadlineSummary,
+    /// Deadline accounting, and the blame of late and missed ticks.
+    pub deadline: DeadlineReport,
     /// Reaction wheels only (absent with the ideal torquer).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub wheels: Option<super::WheelSummary>,
+}
+
+/// summary.json → `deadline`: the accounting's keys, and `blame`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct DeadlineReport {
+    /// Budget, misses, late arrivals, worst overrun, missed ticks.
+    #[serde(flatten)]
+    pub accounting: super::DeadlineSummary,
+    /// Where the time of the late and missed ticks went, by class.
+    pub blame: super::BlameSummary,
+}
+
+impl std::ops::Deref for DeadlineReport {
+    type Target = super::DeadlineSummary;
+    fn deref(&self) -> &super::DeadlineSummary {
+        &self.accounting
+    }
 }
 
 /// The pointing over the settled window, and how the loop got there.
@@ -291,6 +332,10 @@ impl RunSummary {
                 almost_solved: c.almost_solved,
                 fallbacks: c.fallbacks,
                 late_solve_fallbacks: c.late_solve_fallbacks,
+                solve_budget_us: (!stats.solve_budget_ns.is_empty()).then(|| BudgetUs {
+                    p50: us(stats.solve_budget_ns.value_at_quantile(0.5)),
+                    min: us(stats.solve_budget_ns.min()),
+                }),
                 solve_time_limit_s: None,
                 exact_fast_path: false,
                 fast_path_taken: c.fast_path,
@@ -310,6 +355,8 @@ impl RunSummary {
                 rejected: Rejected { telescope: c.telescope_rejected, star_tracker: c.star_tracker_rejected },
                 gate_recovered: Rejected { telescope: c.telescope_recovered, star_tracker: c.star_tracker_recovered },
                 telescope_outliers_injected: c.telescope_outliers,
+                estimate_late: c.estimate_late,
+                estimate_never_arrived: c.estimate_never_arrived,
             },
             digest: stats.digest.hex(),
             mode: String::new(),
@@ -318,7 +365,7 @@ impl RunSummary {
             placement: String::new(),
             realtime: Default::default(),
             latency: stats.latency.summary(),
-            deadline: stats.latency.deadline.clone(),
+            deadline: DeadlineReport { accounting: stats.latency.deadline.clone(), blame: stats.blame.clone() },
             wheels: stats.wheels.as_ref().map(|w| w.summary()),
         }
     }

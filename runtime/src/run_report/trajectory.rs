@@ -24,7 +24,7 @@ pub struct TrajectoryRow {
     pub att_err_true_y_arcsec: f64,
     /// … about z.
     pub att_err_true_z_arcsec: f64,
-    /// Estimated attitude error about body x, arcsec.
+    /// Estimated attitude error about body x, arcsec (0 without an estimate).
     pub att_err_est_x_arcsec: f64,
     /// … about y.
     pub att_err_est_y_arcsec: f64,
@@ -54,7 +54,7 @@ pub struct TrajectoryRow {
     pub dist_y_nm: f64,
     /// True disturbance z, N·m.
     pub dist_z_nm: f64,
-    /// Estimated disturbance x, N·m.
+    /// Estimated disturbance x, N·m (0 without an estimate).
     pub dist_est_x_nm: f64,
     /// Estimated disturbance y, N·m.
     pub dist_est_y_nm: f64,
@@ -64,11 +64,16 @@ pub struct TrajectoryRow {
     pub solve_us: f64,
     /// Solver iterations.
     pub iterations: u32,
-    /// Command status code: 0 QP solved, 1 QP almost solved (used), 2 QP
-    /// failed → LQR fallback, 3 LQR law by design, 4 command missed its
-    /// deadline → previous held, 5 no valid estimate → zero torque, 6 the
-    /// solve hit its time limit → LQR fallback, 7 exact fast path (no QP).
+    /// Command status code ([`finepoint_msgs::status`]): 0 QP solved, 1 QP
+    /// almost solved (used), 2 QP failed → LQR fallback, 3 LQR law by
+    /// design, 4 command missed its deadline → previous held, 5 no valid
+    /// estimate → zero torque, 6 the solve reached its budget → LQR
+    /// fallback, 7 exact fast path (no QP).
     pub status: u32,
+    /// Estimate status code ([`super::estimate_status`]): 0 on time, 1
+    /// arrived late (real values), 2 never arrived, 3 not valid yet; with 2
+    /// and 3 the estimate columns (`att_err_est_*`, `dist_est_*`, `nees`) are 0.
+    pub estimate_status: u32,
     /// Telescope sample valid (guide star in the field).
     pub telescope_valid: u32,
     /// 1 when the estimator's χ² gate rejected the telescope sample.
@@ -79,7 +84,7 @@ pub struct TrajectoryRow {
     pub telescope_outlier: u32,
     /// Plant steps after t_k before this tick's command took effect.
     pub switch_steps: u32,
-    /// 15-state NEES.
+    /// 15-state NEES (0 without an estimate).
     pub nees: f64,
 }
 
@@ -87,6 +92,7 @@ impl TrajectoryRow {
     /// The row of one tick.
     pub fn new(r: &TickRecord, m: &TickMetrics) -> Self {
         let a = |v: f64| v / ARCSEC_RAD;
+        let dist_est = if m.has_estimate() { r.estimate.torque_b_nm } else { [0.0; 3] };
         Self {
             tick: r.sample.tick,
             t_s: r.sample.t_ns as f64 * 1e-9,
@@ -108,12 +114,13 @@ impl TrajectoryRow {
             dist_x_nm: r.truth.disturbance_b_nm.x,
             dist_y_nm: r.truth.disturbance_b_nm.y,
             dist_z_nm: r.truth.disturbance_b_nm.z,
-            dist_est_x_nm: r.estimate.torque_b_nm[0],
-            dist_est_y_nm: r.estimate.torque_b_nm[1],
-            dist_est_z_nm: r.estimate.torque_b_nm[2],
+            dist_est_x_nm: dist_est[0],
+            dist_est_y_nm: dist_est[1],
+            dist_est_z_nm: dist_est[2],
             solve_us: r.command.solve_ns as f64 / 1e3,
             iterations: r.command.iterations,
             status: r.command.status,
+            estimate_status: m.estimate_status,
             telescope_valid: r.sample.telescope_valid,
             telescope_rejected: u32::from(r.estimate.rejected & finepoint_msgs::rejected::TELESCOPE != 0),
             star_tracker_rejected: u32::from(r.estimate.rejected & finepoint_msgs::rejected::STAR_TRACKER != 0),

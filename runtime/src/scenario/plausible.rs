@@ -19,15 +19,8 @@ fn warn(out: &mut Vec<Warning>, key: &str, message: String) {
 }
 
 /// The `[controller]` keys that only the MPC reads.
-pub const MPC_ONLY_KEYS: [&str; 7] = [
-    "horizon",
-    "solver",
-    "max_iterations",
-    "accept_almost_solved",
-    "exact_fast_path",
-    "solve_time_limit_s",
-    "solve_time_fraction",
-];
+pub const MPC_ONLY_KEYS: [&str; 6] =
+    ["horizon", "solver", "max_iterations", "accept_almost_solved", "exact_fast_path", "solve_time_limit_s"];
 
 /// Keys the file (or a `--set`) gives that do not apply to what runs: the
 /// MPC's settings under `controller.kind = "lqr"`. `resolved` is the TOML

@@ -49,6 +49,12 @@ pub struct TimingConfig {
     pub peer_timeout_s: f64,
     /// Paced mode: the run fails after this many deadline misses in a row (default 10).
     pub max_consecutive_misses: u64,
+    /// Paced mode: wall-clock time the controller keeps back before each
+    /// command's deadline, s (default 2e-4): a solve must end by the
+    /// deadline less this, which leaves room for the one iteration a solve
+    /// may overrun its budget by, the LQR fallback, the publish and the hop
+    /// to the scheduler. Below the deadline budget (checked when a paced run starts).
+    pub publish_margin_s: f64,
 }
 
 /// The most ticks a run may have. Memory does not grow with ticks (each
@@ -84,6 +90,7 @@ impl Default for TimingConfig {
             controller_nan_at_tick: None,
             peer_timeout_s: 2.0,
             max_consecutive_misses: 10,
+            publish_margin_s: 2e-4,
         }
     }
 }
@@ -131,6 +138,7 @@ impl TimingConfig {
         }
         in_range("controller_delay_s", self.controller_delay_s, 0.0, 60.0)?;
         in_range("peer_timeout_s", self.peer_timeout_s, 0.1, 3600.0)?;
+        in_range("publish_margin_s", self.publish_margin_s, 0.0, 3600.0)?;
         if self.max_consecutive_misses == 0 {
             return Err(ConfigError::new("max_consecutive_misses", 0, "an integer ≥ 1"));
         }

@@ -1,9 +1,12 @@
 //! The scheduler loop, generic over the transport's scheduler-side ports.
 
+use super::misses::Misses;
 use super::numeric::FiniteCheck;
+use super::pending::{arrival_ns, stamp_late_command, Pending};
 use super::receive::{receive_for, Watch};
 use super::{sleep_until_mono_ns, RunError};
 use crate::nodes::Ticked;
+use crate::pace::Pace;
 use crate::plant_sim::{ActuatorCommand, Interval, PlantSim, Truth};
 use crate::scenario::{ApplyCommand, Scenario};
 use crate::transport::{monotonic_ns, Publisher, Subscriber};
@@ -25,18 +28,23 @@ pub enum Mode {
 }
 
 impl Mode {
-    /// Wall-clock length of a tick, ns (0 in lockstep: no pace).
-    pub fn wall_period_ns(&self, scn: &Scenario) -> u64 {
+    /// The wall-clock schedule (None in lockstep).
+    pub fn pace(&self, scn: &Scenario) -> Option<Pace> {
         match *self {
-            Mode::Lockstep => 0,
-            Mode::Paced { speedup } => (scn.clock.period_s / speedup * 1e9) as u64,
+            Mode::Lockstep => None,
+            Mode::Paced { speedup } => Some(Pace::new(scn, speedup)),
         }
     }
 
-    /// The command's deadline after its tick's release, ns (0 in lockstep):
-    /// `[timing] deadline_fraction` of the wall-clock period.
+    /// Wall-clock length of a tick, ns (0 in lockstep: no pace).
+    pub fn wall_period_ns(&self, scn: &Scenario) -> u64 {
+        self.pace(scn).map_or(0, |p| p.period_ns)
+    }
+
+    /// The command's deadline after its tick's scheduled release, ns (0 in
+    /// lockstep): `[timing] deadline_fraction` of the wall-clock period.
     pub fn deadline_budget_ns(&self, scn: &Scenario) -> u64 {
-        (self.wall_period_ns(scn) as f64 * scn.timing.deadline_fraction) as u64
+        self.pace(scn).map_or(0, |p| p.deadline_ns)
     }
 }
 
@@ -47,15 +55,25 @@ pub struct TickTiming {
     pub release_mono_ns: u64,
     /// Release lateness versus its scheduled instant (paced), ns.
     pub release_jitter_ns: u64,
+    /// The command's deadline: the scheduled release plus the deadline
+    /// budget, CLOCK_MONOTONIC ns (0 in lockstep).
+    pub deadline_mono_ns: u64,
     /// When the scheduler received the command (0 if it missed), ns.
     pub command_received_mono_ns: u64,
-    /// When a command that missed its deadline finally arrived (0 if it
-    /// never did, or did not miss), ns.
+    /// When a command that missed its deadline arrived after all: its
+    /// publish stamp (0 if it never did, or did not miss), ns.
     pub late_command_received_mono_ns: u64,
-    /// Whether the command missed its deadline (the last one was held).
+    /// When the controller received the estimate of that late command
+    /// (its `received_mono_ns`; 0 if none arrived), ns.
+    pub late_command_input_mono_ns: u64,
+    /// Whether the command missed its deadline (the last one was held):
+    /// none was published by the deadline.
     pub missed: bool,
-    /// Whether no estimate arrived in time (a stand-in with valid = 0 was recorded).
+    /// Whether no estimate arrived while the scheduler waited for it.
     pub estimate_missing: bool,
+    /// Whether that missing estimate arrived later: the record's estimate is
+    /// then the estimator's own for this tick (else a stand-in with valid = 0).
+    pub estimate_late: bool,
 }
 
 /// Everything that happened in one tick.
@@ -65,7 +83,9 @@ pub struct TickRecord {
     pub truth: Truth,
     /// What the sensors published.
     pub sample: SensorSample,
-    /// What the estimator published (valid = 0 if none arrived in time).
+    /// What the estimator published for this tick (also when it arrived
+    /// late: see `timing.estimate_late`); a stand-in with valid = 0 when it
+    /// never arrived.
     pub estimate: Estimate,
     /// The command used: the controller's, or a HELD stand-in after a miss.
     pub command: Command,
@@ -125,73 +145,13 @@ pub struct DriveOptions<'a> {
     pub on_tick: &'a mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
 }
 
-/// The most ticks held back waiting for a late command (paced mode); the
-/// run fails after `[timing] max_consecutive_misses` misses in a row anyway.
-const MAX_PENDING_TICKS: usize = 4096;
-
-/// Finished ticks not yet handed on: in paced mode a tick whose command
-/// missed its deadline waits here, with every tick behind it, until that
-/// command arrives late (its arrival is then stamped on it) or a later
-/// tick's command arrives on time — commands come in tick order, so that
-/// settles every earlier tick. In lockstep nothing ever waits. At most
-/// [`MAX_PENDING_TICKS`] are held (the run fails after `[timing]
-/// max_consecutive_misses` misses in a row long before): memory is bounded
-/// by the window, not by the run's length.
-struct Pending<'a> {
-    ticks: std::collections::VecDeque<TickRecord>,
-    emitted: u64,
-    on_tick: &'a mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
-}
-
-impl Pending<'_> {
-    /// Stamp the late arrivals of commands for earlier ticks.
-    fn stamp_late(&mut self, late: &mut Vec<(u64, u64)>) {
-        for (tick, at_ns) in late.drain(..) {
-            if let Some(r) = self.ticks.iter_mut().find(|r| r.sample.tick == tick && r.timing.missed) {
-                r.timing.late_command_received_mono_ns = at_ns;
-            }
-        }
-    }
-
-    /// Add a finished tick; hand on every tick that is now final.
-    fn push(&mut self, record: TickRecord) -> Result<(), RunError> {
-        let answered = !record.timing.missed;
-        self.ticks.push_back(record);
-        if answered {
-            return self.flush();
-        }
-        while self.ticks.len() > MAX_PENDING_TICKS
-            || self.ticks.front().is_some_and(|r| !r.timing.missed || r.timing.late_command_received_mono_ns > 0)
-        {
-            self.emit_front()?;
-        }
-        Ok(())
-    }
-
-    fn emit_front(&mut self) -> Result<(), RunError> {
-        if let Some(r) = self.ticks.pop_front() {
-            (self.on_tick)(&r)?;
-            self.emitted += 1;
-        }
-        Ok(())
-    }
-
-    /// Hand on everything held.
-    fn flush(&mut self) -> Result<(), RunError> {
-        while !self.ticks.is_empty() {
-            self.emit_front()?;
-        }
-        Ok(())
-    }
-}
-
 /// Drive the plant over any transport's scheduler-side ports. Each finished
 /// tick goes to `opts.on_tick` and is dropped. A failure or a stop ends the
 /// drive with the ticks finished so far handed on; the nodes are sent the
 /// stop message either way.
 pub fn drive(scn: &Scenario, opts: DriveOptions<'_>, ports: Ports<'_>) -> DriveOutcome {
     let (sensors, estimates, commands, mut watch) = ports.split();
-    let mut pending = Pending { ticks: Default::default(), emitted: 0, on_tick: opts.on_tick };
+    let mut pending = Pending::new(opts.on_tick);
     let result = drive_ticks(scn, opts.mode, sensors, estimates, commands, &mut watch, &mut pending);
     let flushed = pending.flush();
     let stopped = sensors.publish(&SensorSample::stop());
@@ -201,39 +161,6 @@ pub fn drive(scn: &Scenario, opts: DriveOptions<'_>, ports: Ports<'_>) -> DriveO
         (Ok(()), Ok(()), Ok(())) => None,
     };
     DriveOutcome { ticks: pending.emitted, failure }
-}
-
-/// Paced-mode bookkeeping of consecutive misses.
-#[derive(Default)]
-struct Misses {
-    commands: u64,
-    estimates: u64,
-    first_release_ns: u64,
-}
-
-impl Misses {
-    /// Count tick `k`'s outcome; Err once the peer has been silent too long.
-    fn count(&mut self, k: u64, t: &TickTiming, scn: &Scenario, watch: &Watch<'_>) -> Result<(), RunError> {
-        if !t.missed {
-            *self = Self::default();
-            return Ok(());
-        }
-        if self.commands == 0 {
-            self.first_release_ns = t.release_mono_ns;
-        }
-        self.commands += 1;
-        self.estimates = if t.estimate_missing { self.estimates + 1 } else { 0 };
-        // A silent estimator starves the controller too: blame the first silent node.
-        let peer = if self.estimates >= self.commands { "estimator" } else { "controller" };
-        let limit = scn.timing.max_consecutive_misses;
-        if self.commands >= limit {
-            return Err(RunError::Missed { peer, misses: self.commands, tick: k });
-        }
-        if monotonic_ns().saturating_sub(self.first_release_ns) > watch.peer_timeout.as_nanos() as u64 {
-            return Err(RunError::Silent { peer, seconds: watch.peer_timeout.as_secs_f64(), tick: k });
-        }
-        Ok(())
-    }
 }
 
 /// In lockstep the controller waits on the estimator: when no command came,
@@ -263,7 +190,7 @@ fn drive_ticks(
     let delay_steps = scn.timing.delay_steps(&scn.clock);
     let mut held = ActuatorCommand::default();
     let mut misses = Misses::default();
-    let mut late = Vec::new();
+    let (mut late_commands, mut late_estimates) = (Vec::new(), Vec::new());
     let mut finite = FiniteCheck::default();
     for k in 0..scn.ticks() {
         watch.check(k)?;
@@ -279,15 +206,26 @@ fn drive_ticks(
             }
             timing.release_mono_ns = monotonic_ns();
             timing.release_jitter_ns = timing.release_mono_ns.saturating_sub(scheduled);
-            Some(scheduled.saturating_add(budget_ns))
+            timing.deadline_mono_ns = scheduled.saturating_add(budget_ns);
+            Some(timing.deadline_mono_ns)
         } else {
             timing.release_mono_ns = monotonic_ns();
             None
         };
         sensors.publish(&sample)?;
-        let received = receive_for(commands, "controller", k, deadline, watch, Some(&mut late));
-        pending.stamp_late(&mut late);
-        let command = match received.map_err(|e| blame_silent(e, estimates, k))? {
+        let received = receive_for(commands, "controller", k, deadline, watch, Some(&mut late_commands));
+        pending.stamp_late_commands(&mut late_commands);
+        // On time: published by the deadline (a command already waiting when
+        // the scheduler looks after it is judged by its own stamp).
+        let received = received.map_err(|e| blame_silent(e, estimates, k))?;
+        let (on_time, late) = match received {
+            Some(c) if deadline.is_none_or(|d| arrival_ns(&c) <= d) => (Some(c), None),
+            other => (None, other),
+        };
+        if let Some(c) = late {
+            stamp_late_command(&mut timing, &c);
+        }
+        let command = match on_time {
             Some(c) => {
                 finite.check(&c, "command", k)?;
                 timing.command_received_mono_ns = monotonic_ns();
@@ -307,7 +245,8 @@ fn drive_ticks(
         // next sample must be done before it, or a missing estimate would
         // delay the next release by their cost.
         let est_deadline = deadline.map(|d| d + (period_wall_ns - budget_ns) / 2);
-        let estimate = receive_for(estimates, "estimator", k, est_deadline, watch, None)?;
+        let estimate = receive_for(estimates, "estimator", k, est_deadline, watch, Some(&mut late_estimates))?;
+        pending.take_late_estimates(&mut late_estimates);
         timing.estimate_missing = estimate.is_none();
         let estimate = estimate.unwrap_or(Estimate { tick: k, t_ns: sample.t_ns, ..Default::default() });
         finite.check(&estimate, "estimate", k)?;
@@ -325,7 +264,7 @@ fn drive_ticks(
         let record = TickRecord { truth, sample, estimate, command, applied_b_nm, interval, timing };
         pending.push(record)?;
         if period_wall_ns > 0 {
-            misses.count(k, &timing, scn, watch)?;
+            misses.count(k, &timing, budget_ns, scn.timing.max_consecutive_misses, watch)?;
         }
     }
     Ok(())

@@ -3,6 +3,7 @@
 
 use super::{drive, DriveOptions, DriveOutcome, Mode, Ports, RunError, TickRecord};
 use crate::nodes::{run_node, ControllerNode, EstimatorNode, NodeError, NodeWatch};
+use crate::pace::Pace;
 use crate::scenario::Scenario;
 use crate::transport::inproc;
 use finepoint_msgs::{Command, Estimate, SensorSample};
@@ -26,15 +27,20 @@ fn node_failure(est: Result<u64, NodeError>, ctl: Result<u64, NodeError>) -> Opt
     transport_only
 }
 
-/// Start the nodes of `scn` on threads, hand the scheduler's ports to `f`,
-/// then stop the nodes; returns `f`'s result and the nodes' own failure.
+/// Start the nodes of `scn` on threads (the controller paced by `pace`),
+/// hand the scheduler's ports to `f`, then stop the nodes; returns `f`'s
+/// result and the nodes' own failure.
 fn inproc_nodes<R>(
     scn: &Scenario,
     stop: Option<&AtomicBool>,
+    pace: Option<Pace>,
     f: impl FnOnce(Ports<'_>) -> R,
 ) -> Result<(R, Option<NodeError>), RunError> {
     let mut est_node = EstimatorNode::from_scenario(scn).map_err(|e| RunError::Build(e.to_string()))?;
     let mut ctl_node = ControllerNode::from_scenario(scn).map_err(|e| RunError::Build(e.to_string()))?;
+    if let Some(p) = pace {
+        ctl_node = ctl_node.with_pace(p);
+    }
     let (mut sensors_tx, mut sensors_rx) = inproc::channel::<SensorSample>("sensors");
     let (est_to_ctl, mut est_rx_ctl) = inproc::channel::<Estimate>("estimate");
     let (est_to_sched, mut est_rx_sched) = inproc::channel::<Estimate>("estimate");
@@ -81,7 +87,7 @@ pub fn with_inproc_nodes<R>(
     stop: Option<&AtomicBool>,
     f: impl FnOnce(Ports<'_>) -> Result<R, RunError>,
 ) -> Result<R, RunError> {
-    match inproc_nodes(scn, stop, f)? {
+    match inproc_nodes(scn, stop, None, f)? {
         (_, Some(e)) if !matches!(e, NodeError::Transport(_)) => Err(e.into()),
         (Err(e), _) => Err(e),
         (Ok(_), Some(e)) => Err(e.into()),
@@ -96,7 +102,7 @@ pub fn run_inproc(
     stop: Option<&AtomicBool>,
     on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
 ) -> Result<DriveOutcome, RunError> {
-    let (mut outcome, node) = inproc_nodes(scn, stop, |ports| drive(scn, DriveOptions { mode, on_tick }, ports))?;
+    let (mut outcome, node) = inproc_nodes(scn, stop, mode.pace(scn), |ports| drive(scn, DriveOptions { mode, on_tick }, ports))?;
     match node {
         Some(e) if !matches!(e, NodeError::Transport(_)) => outcome.failure = Some(e.into()),
         Some(e) if outcome.failure.is_none() => outcome.failure = Some(e.into()),

@@ -48,7 +48,11 @@ pub fn run_ipc(
     opts: &IpcOptions,
     on_tick: &mut dyn FnMut(&TickRecord) -> Result<(), RunError>,
 ) -> Result<(DriveOutcome, Pids), RunError> {
-    let (mut outcome, pids, died) = ipc_nodes(scn, opts, |ports| drive(scn, DriveOptions { mode, on_tick }, ports))?;
+    let speedup = match mode {
+        Mode::Paced { speedup } => Some(speedup),
+        Mode::Lockstep => None,
+    };
+    let (mut outcome, pids, died) = ipc_nodes(scn, opts, speedup, |ports| drive(scn, DriveOptions { mode, on_tick }, ports))?;
     if let (Some(RunError::Transport(_)), Some(d)) = (&outcome.failure, died) {
         outcome.failure = Some(d);
     }
@@ -62,7 +66,7 @@ pub fn with_ipc_nodes<R>(
     opts: &IpcOptions,
     f: impl FnOnce(Ports<'_>) -> Result<R, RunError>,
 ) -> Result<(R, Pids), RunError> {
-    let (result, pids, died) = ipc_nodes(scn, opts, f)?;
+    let (result, pids, died) = ipc_nodes(scn, opts, None, f)?;
     match (result, died) {
         (Ok(r), _) => Ok((r, pids)),
         // A closed channel is the symptom; the dead child is the cause.
@@ -80,10 +84,12 @@ fn sweep() {
     }
 }
 
-/// The body of [`with_ipc_nodes`]: also returns a child's death, if one died.
+/// The body of [`with_ipc_nodes`]: also returns a child's death, if one
+/// died. With `paced_speedup` the controller is told the run's pace.
 fn ipc_nodes<R>(
     scn: &Scenario,
     opts: &IpcOptions,
+    paced_speedup: Option<f64>,
     f: impl FnOnce(Ports<'_>) -> R,
 ) -> Result<(R, Pids, Option<RunError>), RunError> {
     sweep();
@@ -112,6 +118,10 @@ fn ipc_nodes<R>(
             let mut args = extra.clone();
             if let Some(pin) = opts.pin {
                 args.extend(["--cpu".to_string(), pin[i + 1].to_string()]);
+            }
+            if let Some(speedup) = paced_speedup.filter(|_| name == "controller") {
+                // `{:?}` prints an f64 that parses back to the same value.
+                args.extend(["--paced-speedup".to_string(), format!("{speedup:?}")]);
             }
             match ChildNode::spawn(&opts.exe, name, &prefix, &args, &toml, stop) {
                 Ok(c) => children.nodes.push(c),

@@ -9,13 +9,16 @@ mod clock;
 mod drive;
 mod inproc;
 mod ipc;
+mod misses;
 mod numeric;
+mod pending;
 mod receive;
 
 pub use clock::{bare_release_jitter_ns, sleep_until_mono_ns, STOP_CHECK};
 pub use drive::{drive, DriveOptions, DriveOutcome, Mode, Ports, TickRecord, TickTiming};
 pub use inproc::{run_inproc, with_inproc_nodes};
 pub use ipc::{run_ipc, with_ipc_nodes, IpcOptions, Pids};
+pub use pending::MAX_PENDING_TICKS;
 pub use receive::{receive_for, Watch, RECEIVE_SLICE};
 
 /// How the nodes are connected.
@@ -63,10 +66,13 @@ pub enum RunError {
         tick: u64,
     },
     /// Paced mode: too many deadlines in a row passed without an answer.
-    #[error("the {peer} missed {misses} deadlines in a row up to tick {tick}: it is stuck or too slow (`[timing] max_consecutive_misses`)")]
+    #[error("the {peer} missed {misses} deadlines in a row up to tick {tick}: {why} (`[timing] max_consecutive_misses`)")]
     Missed {
-        /// The node blamed.
+        /// Who is blamed: "scheduler" (its releases came after their own
+        /// deadlines), "estimator" or "controller".
         peer: &'static str,
+        /// Why, in words.
+        why: String,
         /// Consecutive misses.
         misses: u64,
         /// The last tick missed.

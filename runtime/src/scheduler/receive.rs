@@ -36,36 +36,37 @@ impl Watch<'_> {
 }
 
 /// Receive the message for `tick` before `deadline_ns` (None: wait up to
-/// the peer timeout). Answers to earlier ticks are discarded; their tick and
-/// arrival instant are pushed to `late` when given (a late command). The
-/// arrival is the message's publish stamp (when it reached shared memory or
-/// the channel), not when the scheduler got round to reading it.
+/// the peer timeout). What is already waiting is always taken, also once
+/// the deadline has passed (one last look, without waiting); the caller
+/// judges it by its stamps. Answers to earlier ticks are discarded, after
+/// being pushed to `late` when given (a late command or estimate).
 pub fn receive_for<T: Ticked + Stamped, S: Subscriber<T> + ?Sized>(
     sub: &mut S,
     channel: &'static str,
     tick: u64,
     deadline_ns: Option<u64>,
     watch: &mut Watch<'_>,
-    mut late: Option<&mut Vec<(u64, u64)>>,
+    mut late: Option<&mut Vec<T>>,
 ) -> Result<Option<T>, RunError> {
     let silent_since = monotonic_ns();
     let timeout_ns = watch.peer_timeout.as_nanos() as u64;
     loop {
         let now = monotonic_ns();
+        let passed = deadline_ns.is_some_and(|d| now >= d);
         let slice = match deadline_ns {
-            Some(d) if now >= d => return Ok(None),
-            Some(d) => Duration::from_nanos(d - now).min(RECEIVE_SLICE),
+            Some(d) if !passed => Duration::from_nanos(d - now).min(RECEIVE_SLICE),
+            Some(_) => Duration::ZERO,
             None => RECEIVE_SLICE,
         };
         match sub.receive(slice)? {
             Some(m) if m.tick() == tick => return Ok(Some(m)),
             Some(m) if m.tick() < tick => {
                 if let Some(l) = late.as_deref_mut() {
-                    let stamp = m.stamped_ns();
-                    l.push((m.tick(), if stamp > 0 { stamp } else { monotonic_ns() }));
+                    l.push(m);
                 }
             }
             Some(m) => return Err(RunError::OutOfStep { channel, expected: tick, got: m.tick() }),
+            None if passed => return Ok(None),
             None => {
                 watch.check(tick)?;
                 if deadline_ns.is_none() && monotonic_ns().saturating_sub(silent_since) > timeout_ns {

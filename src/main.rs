@@ -35,7 +35,7 @@ trajectory.csv `status` codes (finepoint_msgs::status):
   3 lqr             the LQR law by design (controller.kind = \"lqr\"): no QP, not a failure
   4 held            paced mode: no command by the deadline; the last one held
   5 no_estimate     no valid estimate yet; zero torque
-  6 late_fallback   paced mode: the solve hit its time limit; the LQR law's command applied
+  6 late_fallback   paced mode: the solve reached its budget (time to the deadline less timing.publish_margin_s); the LQR law's command applied
   7 fast_path       controller.exact_fast_path: the unconstrained optimum met every constraint (it is the QP's solution); no QP solved
 
 NEES (estimator.nees_mean): the estimation error squared, normalised by the

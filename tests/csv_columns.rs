@@ -1,5 +1,6 @@
 //! Every CSV column finepoint writes (run's trajectory.csv, `log --csv`,
-//! `disturbances`, campaign summary.csv, `bench mpc`, the `sensing` sweeps)
+//! `disturbances`, campaign summary.csv, `bench mpc`, the `sensing` sweeps,
+//! a paced run's misses.csv)
 //! is documented in the README (unit and meaning), checked against the
 //! headers actually written.
 
@@ -23,6 +24,13 @@ fn every_csv_column_written_is_documented() {
     let run = dir.path().join("run");
     let o = finepoint(&["run", "tests/golden/paper-demo-60.toml", "--transport", "inproc", "--out", run.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let paced = dir.path().join("paced");
+    let args =
+        ["run", "tests/golden/paper-demo-60.toml", "--mode", "paced", "--speedup", "100", "--out", paced.to_str().unwrap()];
+    let o = finepoint(
+        &[&args[..], &["--set", "timing.controller_delay_s=0.02", "--set", "timing.controller_delay_every=20"]].concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let sens = dir.path().join("sensing");
     let o = finepoint(&["sensing", "--rate-sweep", "--grasp-sweep", "--out", sens.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -44,6 +52,7 @@ fn every_csv_column_written_is_documented() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for (file, path) in [
         ("trajectory.csv", run.join("trajectory.csv")),
+        ("misses.csv", paced.join("misses.csv")),
         ("summary.csv", camp.join("summary.csv")),
         ("bench_mpc.csv", bench.join("bench_mpc.csv")),
         ("rate_sweep.csv", sens.join("rate_sweep.csv")),

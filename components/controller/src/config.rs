@@ -83,6 +83,12 @@ pub struct ControllerConfig {
     /// from the solve's own start, and a solve that reaches its budget falls
     /// back to the LQR law, counted as a late solve.
     pub solve_time_limit_s: Option<f64>,
+    /// Not read any more: the share of the deadline a paced solve once
+    /// had. It is accepted (and never written) only so that record logs
+    /// made before the solve budget still load; the runtime refuses it in a
+    /// scenario file, naming it.
+    #[serde(default, skip_serializing)]
+    pub solve_time_fraction: Option<f64>,
     /// Reaction wheels, 4-wheel sets: the bias speed the null-space term
     /// drives every wheel towards (wheel j to sign(n_j)·bias), rpm (default
     /// 1000, 20 % of the RW400's 5000 rpm: far from the zero crossing, 80 %
@@ -117,6 +123,7 @@ impl Default for ControllerConfig {
             accept_almost_solved: true,
             exact_fast_path: false,
             solve_time_limit_s: None,
+            solve_time_fraction: None,
             wheel_bias_speed_rpm: 1000.0,
             wheel_null_gain_per_s: 0.1,
             wheel_null_torque_fraction: 0.05,

@@ -331,8 +331,9 @@ pub mod status {
     pub const HELD: u32 = 4;
     /// The estimate was not valid (filter not initialised): zero torque, no law ran.
     pub const NO_ESTIMATE: u32 = 5;
-    /// The QP's solve hit its time limit (paced mode: a share of the
-    /// deadline budget); the LQR fallback was applied (`fallback` = 1).
+    /// The QP's solve reached its budget (paced mode: the time to the
+    /// command's deadline less the publish margin, measured from the
+    /// solve's start); the LQR fallback was applied (`fallback` = 1).
     pub const LATE_FALLBACK: u32 = 6;
     /// The exact fast path (`[controller] exact_fast_path`): the
     /// unconstrained optimum met every constraint of the QP, so it is the

@@ -18,8 +18,8 @@ pub fn run_replay(
     let report = replay_with_stop(&log, transport, full, stop)?;
     if let Some(k) = report.late_fallback_at {
         eprintln!(
-            "note: tick {k}'s recorded command is a late-solve fallback (a paced run's solve hit \
-             controller.solve_time_limit_s, a wall-clock decision): estimator and controller are compared on ticks 0–{} only",
+            "note: tick {k}'s recorded command is a late-solve fallback (a paced run's solve reached \
+             its wall-clock budget, a decision replay cannot repeat): estimator and controller are compared on ticks 0–{} only",
             k.saturating_sub(1)
         );
     }

@@ -27,8 +27,8 @@ pub struct ReplayReport {
     /// inputs, so later ticks are still comparable).
     pub summary: DiffSummary,
     /// The first tick whose recorded command is a late-solve fallback
-    /// (`status::LATE_FALLBACK`: a paced run's solve hit its wall-clock time
-    /// limit). Replay runs without a time limit, so estimator and controller
+    /// (`status::LATE_FALLBACK`: a paced run's solve reached its wall-clock
+    /// budget). Replay runs without a budget, so estimator and controller
     /// are compared only on the ticks before it.
     pub late_fallback_at: Option<u64>,
 }
@@ -96,7 +96,8 @@ pub fn replay_with_stop(
     stop: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<ReplayReport, ReplayError> {
     let mut scn = parse_scenario(&log.header.scenario_toml, Path::new("<log header>"))?;
-    // A replay never depends on the wall clock: no solve time limit.
+    // A replay never depends on the wall clock: no solve budget (its nodes
+    // are not paced, and the cap goes too).
     scn.controller.solve_time_limit_s = None;
     let ticks = log.ticks.len() as u64;
     let late = log.ticks.iter().position(|t| t.command.status == finepoint_msgs::status::LATE_FALLBACK);

@@ -119,7 +119,7 @@ pub struct Counts {
     pub almost_solved: u64,
     /// QP failures that fell back to LQR.
     pub fallbacks: u64,
-    /// Solves that reached their time limit and fell back to LQR.
+    /// Solves that reached their budget and fell back to LQR.
     pub late_solve_fallbacks: u64,
     /// Ticks the exact fast path answered (no QP solved).
     pub fast_path: u64,

@@ -58,6 +58,16 @@ pub fn load_scenario_with(path: &Path, overrides: &[Override]) -> Result<Scenari
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read { path: path.to_path_buf(), source })?;
     let scn = parse_scenario_with(&text, path, overrides)?;
     let keys = KeyMap::new(&text);
+    if let Some(v) = scn.controller.solve_time_fraction {
+        let key = "controller.solve_time_fraction";
+        let source = ConfigError::new(
+            key,
+            v,
+            "no key any more: a paced solve's budget is the time from its start to its command's deadline less \
+             timing.publish_margin_s (docs/real-time.md); remove it, or cap every solve with controller.solve_time_limit_s",
+        );
+        return Err(ScenarioError::Invalid { path: path.to_path_buf(), at: where_is(&keys, overrides, key, false), source });
+    }
     let resolved = resolve_table(&text, path, overrides)?;
     for w in warnings(&scn).into_iter().chain(inapplicable(&scn, &resolved)) {
         let at = where_is(&keys, overrides, &w.key, false);

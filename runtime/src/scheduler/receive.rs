@@ -76,3 +76,27 @@ pub fn receive_for<T: Ticked + Stamped, S: Subscriber<T> + ?Sized>(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::transport::{inproc, Publisher};
+    use finepoint_msgs::Estimate;
+
+    #[test]
+    fn what_is_waiting_is_taken_even_after_the_deadline_and_earlier_ticks_go_to_late() {
+        let (mut tx, mut rx) = inproc::channel::<Estimate>("estimate");
+        for tick in [3, 4] {
+            tx.publish(&Estimate { tick, ..Default::default() }).unwrap();
+        }
+        let mut alive = || Ok(());
+        let mut watch = Watch { liveness: &mut alive, stop: None, peer_timeout: Duration::from_secs(1) };
+        let mut late = Vec::new();
+        // The deadline passed long ago: one last look still finds tick 4.
+        let got = receive_for(&mut rx, "estimate", 4, Some(1), &mut watch, Some(&mut late)).unwrap();
+        assert_eq!(got.map(|e| e.tick), Some(4));
+        assert_eq!(late.iter().map(|e| e.tick).collect::<Vec<_>>(), [3]);
+        // Nothing waiting: past the deadline it returns at once, empty.
+        assert!(receive_for(&mut rx, "estimate", 5, Some(1), &mut watch, None).unwrap().is_none());
+    }
+}

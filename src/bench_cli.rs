@@ -131,6 +131,9 @@ pub struct BenchMpcArgs {
     /// Solver preset (default: the scenario's)
     #[arg(long, value_enum)]
     preset: Option<PresetArg>,
+    /// Control period [s] (default: the scenario's clock.period_s); the budget is the solve's at this period
+    #[arg(long, allow_negative_numbers = true)]
+    period_s: Option<f64>,
     /// Print the report as JSON
     #[arg(long)]
     json: bool,
@@ -164,6 +167,7 @@ impl BenchMpcArgs {
                 PresetArg::Fast => SolverPreset::Fast,
                 PresetArg::Tight => SolverPreset::Tight,
             }),
+            period_s: self.period_s,
             json: self.json,
             out: self.out,
             overrides,

@@ -1,8 +1,9 @@
 //! `finepoint bench mpc`: the report has the documented schema, its derived
 //! figures follow from its measured ones (ratio = MPC p50 / Riccati p50,
-//! deadline fraction = p99.9 / period, status counts add up to the measured
-//! ticks), the CSV and SVG are written, and a bad horizon is refused by name.
-//! Timing values themselves are never asserted.
+//! budget = deadline − margin − estimator p50 at the period asked for,
+//! p99.9 / budget and its verdict, status counts add up to the measured
+//! ticks), the CSV and SVG are written, and a bad horizon or period is
+//! refused by name. Timing values themselves are never asserted.
 
 use std::process::Command;
 
@@ -13,10 +14,15 @@ fn finepoint(args: &[&str]) -> std::process::Output {
 #[test]
 fn bench_mpc_reports_the_documented_figures() {
     let dir = tempfile::tempdir().unwrap();
-    let o = finepoint(&["bench", "mpc", "--horizons", "10,20", "--ticks", "30", "--json", "--out", dir.path().to_str().unwrap()]);
+    let args = ["bench", "mpc", "--horizons", "10,20", "--period-s", "0.01", "--ticks", "30", "--json", "--out"];
+    let o = finepoint(&[&args[..], &[dir.path().to_str().unwrap()]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(r["period_s"], 1.0);
+    assert_eq!(r["period_s"], 0.01);
+    // paper-demo's deadline_fraction 0.5 and the default 200 µs margin.
+    assert_eq!((r["deadline_us"].as_f64(), r["publish_margin_us"].as_f64()), (Some(5000.0), Some(200.0)));
+    let budget = r["budget_us"].as_f64().unwrap();
+    assert!((budget - (4800.0 - r["estimator_p50_us"].as_f64().unwrap())).abs() < 1e-6, "{r}");
     let hs = r["horizons"].as_array().unwrap();
     assert_eq!(hs.iter().map(|h| h["horizon"].as_u64().unwrap()).collect::<Vec<_>>(), [10, 20]);
     for h in hs {
@@ -29,13 +35,30 @@ fn bench_mpc_reports_the_documented_figures() {
         assert!(f("p50") > 0.0 && f("p50") <= f("p90") && f("p90") <= f("p99") && f("p99") <= f("p999") && f("p999") <= f("max"));
         let ratio = f("p50") / h["riccati_us"]["p50"].as_f64().unwrap();
         assert!((h["ratio_to_riccati"].as_f64().unwrap() / ratio - 1.0).abs() < 1e-12);
-        assert!((h["deadline_fraction_p999"].as_f64().unwrap() / (f("p999") * 1e-6) - 1.0).abs() < 1e-12);
+        assert_eq!(h["budget_us"].as_f64(), Some(budget));
+        assert!((h["p999_over_budget"].as_f64().unwrap() / (f("p999") / budget) - 1.0).abs() < 1e-12);
+        assert_eq!(h["meets_budget_p999"].as_bool(), Some(f("p999") <= budget));
         assert!(h["iterations"]["p50"].as_u64().unwrap() > 0);
     }
     let csv = std::fs::read_to_string(dir.path().join("bench_mpc.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3, "{csv}");
     assert!(csv.starts_with("horizon,ticks,solve_p50_us"));
-    assert!(std::fs::read_to_string(dir.path().join("bench_mpc.svg")).unwrap().contains("deadline"));
+    assert!(std::fs::read_to_string(dir.path().join("bench_mpc.svg")).unwrap().contains(&format!("solve budget {budget:.0}")));
+    // The table has a verdict line per horizon.
+    let o = finepoint(&["bench", "mpc", "--horizons", "10,20", "--period-s", "0.01", "--ticks", "20"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    for n in [10, 20] {
+        assert!(text.contains(&format!("N = {n}: ")) && text.contains("its budget at p99.9"), "{text}");
+    }
+}
+
+#[test]
+fn bench_mpc_refuses_a_bad_period_by_name() {
+    for bad in ["0", "-1", "nan"] {
+        let o = finepoint(&["bench", "mpc", "--horizons", "10", "--period-s", bad, "--ticks", "10"]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("--period-s"), "{}", String::from_utf8_lossy(&o.stderr));
+    }
 }
 
 #[test]

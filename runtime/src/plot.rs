@@ -4,6 +4,7 @@
 use crate::output::{OutputDir, OutputError};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::PathBuf;
 
 /// A palette that stays legible on white.
@@ -151,6 +152,8 @@ pub enum LegendCorner {
     UpperRight,
     /// Upper left: for curves whose interesting part is on the right (tails).
     UpperLeft,
+    /// Middle right: between curves that rise to the right and spread apart.
+    MiddleRight,
 }
 
 impl LogLogChart {
@@ -206,12 +209,10 @@ impl LogLogChart {
         }
         for l in &self.hlines {
             chart.draw_series(DashedLineSeries::new(vec![(x0, l.at), (x1, l.at)], 6, 4, BLACK.stroke_width(1)))?;
-            // Three quarters across (log x): clear of an upper-left legend.
-            chart.draw_series(std::iter::once(Text::new(
-                l.label.clone(),
-                (x0 * (x1 / x0).powf(0.75), l.at * 1.1),
-                ("sans-serif", 13).into_font(),
-            )))?;
+            // Three quarters across (log x): clear of an upper-left legend;
+            // the text's bottom just above the line, so the line never crosses it.
+            let above = ("sans-serif", 13).into_font().into_text_style(root).pos(Pos::new(HPos::Left, VPos::Bottom));
+            chart.draw_series(std::iter::once(Text::new(l.label.clone(), (x0 * (x1 / x0).powf(0.75), l.at * 1.05), above)))?;
         }
         for s in &self.series {
             draw_curve(&mut chart, s, |x, y| x > 0.0 && y > 0.0)?;
@@ -221,6 +222,7 @@ impl LogLogChart {
             .position(match corner {
                 LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
                 LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+                LegendCorner::MiddleRight => SeriesLabelPosition::MiddleRight,
             })
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)

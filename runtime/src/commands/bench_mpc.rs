@@ -1,21 +1,30 @@
 //! `finepoint bench mpc`: the controller's real QP solve time against the
-//! control-loop deadline, by horizon, beside one unconstrained
-//! finite-horizon Riccati recursion of the same horizon timed in the same
-//! run (the baseline; quote ratios, since single times on shared cores are
-//! noise).
+//! budget a solve has at the control period, by horizon, beside one
+//! unconstrained finite-horizon Riccati recursion of the same horizon timed
+//! in the same run (the baseline; quote ratios, since single times on
+//! shared cores are noise).
 //!
-//! The inputs are the estimates of a real closed-loop run of the scenario
-//! (lockstep, in-process); for each horizon a controller node is built once
-//! from the same scenario with that horizon (solver built once, vectors
-//! updated per tick, exactly as in `run`) and driven through them. The solve
-//! time is the node's own stamp around the solver call. The first
+//! The period is `--period-s` (default: the scenario's `clock.period_s`):
+//! the scenario is rebuilt at that period (the plant step shortened to it
+//! when longer). The inputs are the estimates of a real closed-loop run of
+//! it (lockstep, in-process); for each horizon a controller node is built
+//! once from the same scenario with that horizon (solver built once,
+//! vectors updated per tick, exactly as in `run`) and driven through them.
+//! The solve time is the node's own stamp around the solver call. The first
 //! [`WARMUP_TICKS`] ticks are excluded from every statistic.
+//!
+//! The budget is the controller's own rule in a real-time run
+//! ([`Pace::solve_budget_ns`]): the deadline (`timing.deadline_fraction` of
+//! the period after the release) less `timing.publish_margin_s`, less the
+//! time the estimate takes to arrive — here the estimator's median compute
+//! in the same closed loop (no transport: `bench loop` measures the hops).
 
 use super::run::{execute, Transport};
 use super::CommandError;
 use crate::nodes::ControllerNode;
 use crate::output::OutputDir;
-use crate::plot::{LogLogChart, RefLine, Series};
+use crate::pace::Pace;
+use crate::plot::{LegendCorner, LogLogChart, RefLine, Series};
 use crate::scenario::{load_scenario_with, Scenario};
 use crate::scheduler::Mode;
 use finepoint_controller::{finite_horizon_gain, ControllerKind, Lqr, PointingModel, SolverPreset};
@@ -40,6 +49,8 @@ pub struct BenchMpcRequest {
     pub ticks: usize,
     /// Solver preset (overrides the scenario's).
     pub preset: Option<SolverPreset>,
+    /// Control period, s (None: the scenario's).
+    pub period_s: Option<f64>,
     /// Print JSON instead of the table.
     pub json: bool,
     /// Write bench_mpc.csv and bench_mpc.svg here.
@@ -103,8 +114,13 @@ pub struct HorizonBench {
     pub iterations: Iterations,
     /// Status counts.
     pub status: StatusCounts,
-    /// p99.9 solve time over the control period.
-    pub deadline_fraction_p999: f64,
+    /// The solve's budget at this period, as the controller computes it
+    /// (the same for every horizon: see [`BenchMpcReport`]), µs.
+    pub budget_us: f64,
+    /// Whether the p99.9 solve time is within the budget.
+    pub meets_budget_p999: bool,
+    /// p99.9 solve time over the budget.
+    pub p999_over_budget: f64,
     /// One finite-horizon Riccati recursion of the same horizon.
     pub riccati_us: RiccatiUs,
     /// MPC p50 / Riccati p50.
@@ -114,8 +130,18 @@ pub struct HorizonBench {
 /// The report.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct BenchMpcReport {
-    /// Control period (the deadline the fractions refer to), s.
+    /// Control period, s (`--period-s`, or the scenario's).
     pub period_s: f64,
+    /// The command's deadline after its release (`timing.deadline_fraction`
+    /// of the period), µs.
+    pub deadline_us: f64,
+    /// `timing.publish_margin_s`, µs.
+    pub publish_margin_us: f64,
+    /// The estimator's median compute in the same closed loop, µs (the
+    /// estimate's arrival after the release that the budget assumes).
+    pub estimator_p50_us: f64,
+    /// The solve's budget: deadline − margin − estimator, µs (0 when none is left).
+    pub budget_us: f64,
     /// Solver preset used.
     pub preset: String,
     /// Per horizon.
@@ -126,7 +152,12 @@ fn hist() -> Histogram<u64> {
     Histogram::<u64>::new(3).expect("3 significant figures is valid")
 }
 
-fn bench_horizon(scn: &Scenario, estimates: &[finepoint_msgs::Estimate], n: usize) -> Result<HorizonBench, CommandError> {
+fn bench_horizon(
+    scn: &Scenario,
+    estimates: &[finepoint_msgs::Estimate],
+    n: usize,
+    budget_us: f64,
+) -> Result<HorizonBench, CommandError> {
     let mut s = scn.clone();
     s.controller.horizon = n;
     s.controller.kind = ControllerKind::Mpc;
@@ -166,7 +197,9 @@ fn bench_horizon(scn: &Scenario, estimates: &[finepoint_msgs::Estimate], n: usiz
         solve_us: SolveUs { p50: p(0.5), p90: p(0.9), p99: p(0.99), p999: p(0.999), max: us(solve.max()) },
         iterations: Iterations { p50: iters.value_at_quantile(0.5), max: iters.max() },
         status: counts,
-        deadline_fraction_p999: p(0.999) * 1e-6 / s.clock.period_s,
+        budget_us,
+        meets_budget_p999: p(0.999) <= budget_us,
+        p999_over_budget: p(0.999) / budget_us,
         riccati_us: RiccatiUs { p50: ric_p50 },
         ratio_to_riccati: p(0.5) / ric_p50,
     })
@@ -184,18 +217,51 @@ pub fn measure(req: &BenchMpcRequest) -> Result<BenchMpcReport, CommandError> {
     if let Some(bad) = req.horizons.iter().find(|n| !(10..=100).contains(*n)) {
         return Err(CommandError::Usage(format!("`--horizons` holds {bad}: each horizon must be in 10..=100")));
     }
+    if let Some(p) = req.period_s {
+        if !(p.is_finite() && (PERIOD_S_RANGE.0..=PERIOD_S_RANGE.1).contains(&p)) {
+            let (lo, hi) = PERIOD_S_RANGE;
+            return Err(CommandError::Usage(format!("`--period-s` = {p} is not allowed: {lo} to {hi} s")));
+        }
+        scn.clock.period_s = p;
+        scn.clock.plant_step_s = scn.clock.plant_step_s.min(p);
+    }
     scn.clock.duration_s = (req.ticks + WARMUP_TICKS) as f64 * scn.clock.period_s;
-    scn.validate().map_err(CommandError::Config)?;
+    scn.validate().map_err(|e| match req.period_s {
+        Some(p) => CommandError::Usage(format!("`--period-s` = {p}: the scenario at that period is invalid: {e}")),
+        None => CommandError::Config(e),
+    })?;
     let run = execute(&scn, &Transport::Inproc, Mode::Lockstep)?;
     let estimates: Vec<_> = run.records.iter().map(|r| r.estimate).collect();
-    let horizons = req.horizons.iter().map(|n| bench_horizon(&scn, &estimates, *n)).collect::<Result<Vec<_>, _>>()?;
-    Ok(BenchMpcReport { period_s: scn.clock.period_s, preset: format!("{:?}", scn.controller.solver).to_lowercase(), horizons })
+    let mut est = hist();
+    for e in estimates.iter().skip(WARMUP_TICKS) {
+        est.record(e.compute_ns.max(1)).ok();
+    }
+    let pace = Pace::new(&scn, 1.0);
+    let estimator_ns = est.value_at_quantile(0.5);
+    let budget_us = pace.solve_budget_ns(estimator_ns) as f64 / 1e3;
+    let horizons = req.horizons.iter().map(|n| bench_horizon(&scn, &estimates, *n, budget_us)).collect::<Result<Vec<_>, _>>()?;
+    Ok(BenchMpcReport {
+        period_s: scn.clock.period_s,
+        deadline_us: pace.deadline_ns as f64 / 1e3,
+        publish_margin_us: pace.margin_ns as f64 / 1e3,
+        estimator_p50_us: estimator_ns as f64 / 1e3,
+        budget_us,
+        preset: format!("{:?}", scn.controller.solver).to_lowercase(),
+        horizons,
+    })
 }
+
+/// Allowed `--period-s`: 100 µs to 1 h.
+pub const PERIOD_S_RANGE: (f64, f64) = (1e-4, 3600.0);
 
 fn print_table(r: &BenchMpcReport) {
     println!(
-        "MPC solve time against the {:.3} s control period ({} preset); warm-up of {WARMUP_TICKS} ticks excluded",
+        "MPC solve time at a {} s control period ({} preset); warm-up of {WARMUP_TICKS} ticks excluded",
         r.period_s, r.preset
+    );
+    println!(
+        "budget {:.1} µs = deadline {:.1} µs − publish margin {:.1} µs − estimator p50 {:.1} µs",
+        r.budget_us, r.deadline_us, r.publish_margin_us, r.estimator_p50_us
     );
     println!(
         "{:>4} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>6} {:>12} {:>11} {:>9} {:>10}",
@@ -208,7 +274,7 @@ fn print_table(r: &BenchMpcReport) {
         "max µs",
         "iters",
         "solved/alm/x",
-        "p99.9/T",
+        "p99.9/budget",
         "Ric. µs",
         "MPC/Ric."
     );
@@ -225,9 +291,19 @@ fn print_table(r: &BenchMpcReport) {
             s.max,
             h.iterations.p50,
             format!("{}/{}/{}", h.status.solved, h.status.almost_solved, h.status.other),
-            h.deadline_fraction_p999,
+            h.p999_over_budget,
             h.riccati_us.p50,
             h.ratio_to_riccati
+        );
+    }
+    for h in &r.horizons {
+        let (verdict, cmp) = if h.meets_budget_p999 { ("meets its budget", "≤") } else { ("does not meet its budget", ">") };
+        println!(
+            "  N = {}: {verdict} at p99.9 ({:.1} µs {cmp} {:.1} µs){}",
+            h.horizon,
+            h.solve_us.p999,
+            h.budget_us,
+            if h.meets_budget_p999 { "" } else { " — expect late-solve fallbacks to LQR at this period" }
         );
     }
 }
@@ -247,7 +323,9 @@ struct CsvRow {
     solved: u64,
     almost_solved: u64,
     other: u64,
-    deadline_fraction_p999: f64,
+    budget_us: f64,
+    meets_budget_p999: bool,
+    p999_over_budget: f64,
     riccati_p50_us: f64,
     ratio_to_riccati: f64,
 }
@@ -270,7 +348,9 @@ fn write_outputs(r: &BenchMpcReport, dir: &PathBuf) -> Result<Vec<PathBuf>, Comm
             solved: h.status.solved,
             almost_solved: h.status.almost_solved,
             other: h.status.other,
-            deadline_fraction_p999: h.deadline_fraction_p999,
+            budget_us: h.budget_us,
+            meets_budget_p999: h.meets_budget_p999,
+            p999_over_budget: h.p999_over_budget,
             riccati_p50_us: h.riccati_us.p50,
             ratio_to_riccati: h.ratio_to_riccati,
         })
@@ -282,7 +362,7 @@ fn write_outputs(r: &BenchMpcReport, dir: &PathBuf) -> Result<Vec<PathBuf>, Comm
         dashed: false,
     };
     let chart = LogLogChart {
-        title: format!("MPC solve time by horizon ({} preset)", r.preset),
+        title: format!("MPC solve time by horizon, {} s period ({} preset)", r.period_s, r.preset),
         x_label: "horizon N".into(),
         y_label: "solve time [µs]".into(),
         series: vec![
@@ -293,9 +373,12 @@ fn write_outputs(r: &BenchMpcReport, dir: &PathBuf) -> Result<Vec<PathBuf>, Comm
             Series { dashed: true, ..line("Riccati recursion p50", RGBColor(44, 160, 44), &|h| h.riccati_us.p50) },
         ],
         vlines: vec![],
-        hlines: vec![RefLine { at: r.period_s * 1e6, label: format!("deadline: control period {} s", r.period_s) }],
+        hlines: vec![RefLine { at: r.budget_us.max(1e-3), label: format!("solve budget {:.0} µs", r.budget_us) }],
     };
-    Ok(vec![out.write_csv("bench_mpc.csv", &rows)?, chart.write(&out, "bench_mpc.svg")?])
+    // The legend middle right, between the solve times and the Riccati
+    // baseline, clear of the budget's line and label on top.
+    let svg = LogLogChart::write_stacked(&[(&chart, LegendCorner::MiddleRight)], &out, "bench_mpc.svg")?;
+    Ok(vec![out.write_csv("bench_mpc.csv", &rows)?, svg])
 }
 
 /// Measure, print (table or JSON) and write the outputs.

@@ -8,7 +8,7 @@
 //!
 //! `cargo bench --bench loop`
 
-use finepoint_runtime::commands::bench_loop::{measure, table, BenchLoopRequest};
+use finepoint_runtime::commands::bench_loop::{measure, table, BenchLoopRequest, PacedTransport};
 use finepoint_runtime::scheduler::IpcOptions;
 use finepoint_runtime::transport::ipc::WaitStrategy;
 
@@ -27,9 +27,11 @@ fn main() {
             scenario: concat!(env!("CARGO_MANIFEST_DIR"), "/configs/paper-demo.toml").into(),
             overrides: Vec::new(),
             ticks: 200,
-            period_ms: 4.0,
+            periods_ms: vec![4.0],
+            paced_transport: PacedTransport::Ipc,
             realtime,
             json: false,
+            out: None,
             ipc: ipc.clone(),
             stop: None,
         };

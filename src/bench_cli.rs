@@ -4,7 +4,7 @@
 use clap::{Args, Subcommand};
 use finepoint_controller::SolverPreset;
 use finepoint_runtime::commands::bench_ipc::BenchIpcRequest;
-use finepoint_runtime::commands::bench_loop::BenchLoopRequest;
+use finepoint_runtime::commands::bench_loop::{BenchLoopRequest, PacedTransport};
 use finepoint_runtime::commands::bench_mpc::BenchMpcRequest;
 use finepoint_runtime::scenario::Override;
 use finepoint_runtime::scheduler::IpcOptions;
@@ -53,9 +53,15 @@ pub struct BenchLoopArgs {
     /// Ticks per lockstep run, and samples of each paced run and of its bare loop
     #[arg(long, default_value_t = 500)]
     ticks: u64,
-    /// Wall-clock period of the paced runs and the bare loop [ms]
-    #[arg(long, default_value_t = 4.0, allow_negative_numbers = true)]
-    period_ms: f64,
+    /// Wall-clock periods of the paced runs (each beside a bare loop of the same period) [ms], e.g. `100,10,5,2,1`
+    #[arg(long, alias = "period-ms", value_delimiter = ',', default_value = "4", allow_negative_numbers = true)]
+    periods_ms: Vec<f64>,
+    /// Transport of the paced runs
+    #[arg(long, value_enum, default_value_t = PacedTransportArg::Ipc)]
+    paced_transport: PacedTransportArg,
+    /// Write bench_loop.svg (release jitter and misses by period) into this directory
+    #[arg(long)]
+    out: Option<PathBuf>,
     /// Ask for a 1 ns timer slack, SCHED_FIFO and mlockall (scheduler and nodes) where permitted; the report says what was got
     #[arg(long)]
     realtime: bool,
@@ -93,13 +99,27 @@ impl BenchLoopArgs {
             scenario: self.scenario,
             overrides,
             ticks: self.ticks,
-            period_ms: self.period_ms,
+            periods_ms: self.periods_ms,
+            paced_transport: match self.paced_transport {
+                PacedTransportArg::Inproc => PacedTransport::Inproc,
+                PacedTransportArg::Ipc => PacedTransport::Ipc,
+            },
             realtime: self.realtime,
             json: self.json,
+            out: self.out,
             ipc,
             stop,
         }
     }
+}
+
+/// The paced runs' transport on the command line.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum PacedTransportArg {
+    /// Threads and in-process channels
+    Inproc,
+    /// Estimator and controller as processes over iceoryx2 (what `run` uses by default)
+    Ipc,
 }
 
 /// Solver accuracy presets on the command line.

@@ -1,7 +1,8 @@
 //! `finepoint bench loop` and `--realtime`: the report has its documented
-//! keys, every run produced the ticks asked for, the bare loop and the paced
-//! scheduler were both measured with the same sample count, the ratios follow
-//! from the measured figures, and what `--realtime` reports is true —
+//! keys, every run produced the ticks asked for, one paced entry per period
+//! asked for, the bare loop and the paced scheduler were both measured with
+//! the same sample count, the ratios, fractions and verdicts follow from the
+//! measured figures, and what `--realtime` reports is true —
 //! checked against an independent probe in this test process (can a thread
 //! here get SCHED_FIFO? can it mlockall?), against /proc/<pid>/stat of the
 //! live node processes, and under `setpriv` with the capabilities dropped,
@@ -47,16 +48,16 @@ fn own_timer_slack_ns() -> u64 {
     unsafe { libc::prctl(libc::PR_GET_TIMERSLACK, 0, 0, 0, 0) as u64 }
 }
 
-const BENCH: &[&str] = &["bench", "loop", "--ticks", "20", "--period-ms", "3", "--json"];
+const BENCH: &[&str] = &["bench", "loop", "--ticks", "20", "--periods-ms", "3", "--json"];
 
 #[test]
 fn bench_loop_reports_every_transport_and_both_jitters_with_equal_counts() {
     let r = json(&finepoint(BENCH));
-    for k in ["scenario", "period_s", "ticks", "lockstep", "paced_period_ms", "paced", "placement", "realtime"] {
+    for k in ["scenario", "period_s", "ticks", "lockstep", "paced_transport", "paced", "placement", "realtime"] {
         assert!(!r[k].is_null(), "key {k} missing: {r}");
     }
     assert_eq!(r["ticks"], 20);
-    assert_eq!(r["paced_period_ms"], 3.0);
+    assert_eq!(r["paced_transport"], "ipc");
     let lockstep = r["lockstep"].as_array().unwrap();
     let names: Vec<&str> = lockstep.iter().map(|t| t["transport"].as_str().unwrap()).collect();
     assert_eq!(names, ["direct", "inproc", "ipc"]);
@@ -68,11 +69,24 @@ fn bench_loop_reports_every_transport_and_both_jitters_with_equal_counts() {
         assert!((t["realtime_factor"].as_f64().unwrap() / (tps * r["period_s"].as_f64().unwrap()) - 1.0).abs() < 1e-12);
     }
     let paced = r["paced"].as_array().unwrap();
-    assert_eq!(paced.iter().map(|p| p["transport"].as_str().unwrap()).collect::<Vec<_>>(), ["inproc", "ipc"]);
+    assert_eq!(paced.iter().map(|p| p["transport"].as_str().unwrap()).collect::<Vec<_>>(), ["ipc"]);
+    assert_eq!(paced[0]["period_ms"], 3.0);
+    check_paced(paced, 20);
+    let rt = &r["realtime"];
+    assert_eq!(rt["requested"], false);
+    assert_eq!(rt["sched_fifo"]["status"], "not_requested");
+    assert_eq!(rt["mlockall"]["status"], "not_requested");
+    assert_eq!(rt["timer_slack_ns"].as_u64().unwrap(), own_timer_slack_ns());
+    assert!(rt["nodes"].as_object().unwrap().is_empty(), "{rt}");
+}
+
+/// Every paced entry: equal sample counts; ratios, fractions and the verdict from its own figures.
+fn check_paced(paced: &[Value], ticks: u64) {
     for p in paced {
         let (bare, sched) = (&p["bare_ns"], &p["scheduler_ns"]);
-        assert_eq!(bare["count"], 20, "{p}");
-        assert_eq!(sched["count"], 20, "{p}");
+        assert_eq!(bare["count"], ticks, "{p}");
+        assert_eq!(sched["count"], ticks, "{p}");
+        assert_eq!(p["ticks"], ticks, "{p}");
         for h in [bare, sched] {
             let f = |k: &str| h[k].as_u64().unwrap();
             assert!(f("p50") <= f("p99") && f("p99") <= f("max"), "{h}");
@@ -83,14 +97,29 @@ fn bench_loop_reports_every_transport_and_both_jitters_with_equal_counts() {
             let want = sched[q].as_f64().unwrap() / bare[q].as_f64().unwrap().max(1.0);
             assert!((p["ratio"][q].as_f64().unwrap() / want - 1.0).abs() < 1e-12, "{p}");
         }
-        assert!(p["deadline_misses"].as_u64().is_some());
+        let (misses, late) = (p["deadline_misses"].as_u64().unwrap(), p["late_solve_fallbacks"].as_u64().unwrap());
+        let (mf, lf) = (misses as f64 / ticks as f64, late as f64 / ticks as f64);
+        assert_eq!((p["miss_fraction"].as_f64(), p["late_solve_fraction"].as_f64()), (Some(mf), Some(lf)), "{p}");
+        assert_eq!(p["runs_here"].as_bool(), Some(mf <= 0.005 && lf <= 0.01), "{p}");
+        assert_eq!(p["dominant_miss_cause"].is_null(), misses == 0, "{p}");
+        assert_eq!(p["dominant_late_solve_cause"].is_null(), late == 0, "{p}");
     }
-    let rt = &r["realtime"];
-    assert_eq!(rt["requested"], false);
-    assert_eq!(rt["sched_fifo"]["status"], "not_requested");
-    assert_eq!(rt["mlockall"]["status"], "not_requested");
-    assert_eq!(rt["timer_slack_ns"].as_u64().unwrap(), own_timer_slack_ns());
-    assert!(rt["nodes"].as_object().unwrap().is_empty(), "{rt}");
+}
+
+#[test]
+fn bench_loop_measures_every_period_asked_for_in_order_and_plots_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["bench", "loop", "--ticks", "20", "--periods-ms", "100,10,2", "--json", "--out", dir.path().to_str().unwrap()];
+    let r = json(&finepoint(&args));
+    let paced = r["paced"].as_array().unwrap();
+    let periods: Vec<f64> = paced.iter().map(|p| p["period_ms"].as_f64().unwrap()).collect();
+    assert_eq!(periods, [100.0, 10.0, 2.0]);
+    check_paced(paced, 20);
+    let svg = std::fs::read_to_string(dir.path().join("bench_loop.svg")).unwrap();
+    for p in paced {
+        let label = format!("{} missed, {} late", p["deadline_misses"], p["late_solve_fallbacks"]);
+        assert!(svg.contains(&label), "bench_loop.svg lacks {label:?}");
+    }
 }
 
 /// Check one process's `realtime` report against what this machine permits.
@@ -131,7 +160,7 @@ fn bench_loop_realtime_says_what_each_process_got() {
     for (name, got) in nodes {
         assert_truthful(name, got, fifo_ok, lock_ok);
     }
-    assert_eq!(r["paced"][1]["scheduler_ns"]["count"], 20);
+    assert_eq!(r["paced"][0]["scheduler_ns"]["count"], 20);
 }
 
 /// `setpriv`, if installed, and whether this process may drop capabilities with it.
@@ -186,7 +215,7 @@ fn refused_settings_are_reported_as_refused_and_the_run_goes_on() {
         }
     }
     assert_eq!(rt["nodes"].as_object().unwrap().len(), 2, "{rt}");
-    assert_eq!(r["paced"][1]["scheduler_ns"]["count"], 20);
+    assert_eq!(r["paced"][0]["scheduler_ns"]["count"], 20);
 }
 
 /// The scheduling policy of a live process (field 41 of /proc/<pid>/stat).
@@ -267,7 +296,9 @@ fn run_without_realtime_says_not_requested_in_json_and_text() {
 
 #[test]
 fn bad_bench_loop_options_are_usage_errors_naming_the_option() {
-    for (args, name) in [(["--ticks", "3"], "--ticks"), (["--period-ms", "0"], "--period-ms")] {
+    for (args, name) in
+        [(["--ticks", "3"], "--ticks"), (["--periods-ms", "0"], "--periods-ms"), (["--periods-ms", "5,nan"], "--periods-ms")]
+    {
         let o = finepoint(&[&["bench", "loop"], &args[..]].concat());
         assert_eq!(o.status.code(), Some(2));
         assert!(String::from_utf8_lossy(&o.stderr).contains(name), "{}", String::from_utf8_lossy(&o.stderr));

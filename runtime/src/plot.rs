@@ -201,11 +201,10 @@ impl LogLogChart {
         let grey = RGBColor(120, 120, 120);
         for l in &self.vlines {
             chart.draw_series(DashedLineSeries::new(vec![(l.at, y0), (l.at, y1)], 4, 4, grey.stroke_width(1)))?;
-            chart.draw_series(std::iter::once(Text::new(
-                l.label.clone(),
-                (l.at, y1 / 1.3),
-                ("sans-serif", 12).into_font().color(&grey),
-            )))?;
+            // Right of the line, or left of it in the right quarter (never past the edge).
+            let side = if (l.at / x0).ln() > 0.75 * (x1 / x0).ln() { HPos::Right } else { HPos::Left };
+            let style = ("sans-serif", 12).into_font().color(&grey).pos(Pos::new(side, VPos::Top));
+            chart.draw_series(std::iter::once(Text::new(l.label.clone(), (l.at, y1 / 1.3), style)))?;
         }
         for l in &self.hlines {
             chart.draw_series(DashedLineSeries::new(vec![(x0, l.at), (x1, l.at)], 6, 4, BLACK.stroke_width(1)))?;

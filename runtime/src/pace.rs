@@ -6,10 +6,10 @@
 //!
 //! ```
 //! use finepoint_runtime::pace::Pace;
-//! use finepoint_runtime::scenario::Scenario;
-//! # let toml = "name = \"x\"\nepoch = \"2020-05-01T01:00:00Z\"\n[orbit]\nsemi_major_axis_km = 6795.0\n[clock]\nperiod_s = 1.0\n";
-//! # let scn: Scenario = toml::from_str(toml).unwrap();
-//! // A 1 s period run 100× faster than real time: 10 ms ticks, the command
+//! use finepoint_runtime::scenario::load_scenario;
+//! let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../configs/paper-demo.toml");
+//! let scn = load_scenario(path.as_ref()).unwrap();
+//! // Its 1 s period run 100× faster than real time: 10 ms ticks, the command
 //! // due half a period after its release, 200 µs of it kept for the publish.
 //! let p = Pace::new(&scn, 100.0);
 //! assert_eq!((p.period_ns, p.deadline_ns, p.margin_ns), (10_000_000, 5_000_000, 200_000));

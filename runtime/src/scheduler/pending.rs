@@ -2,7 +2,7 @@
 //! missed its deadline, or whose estimate missed the scheduler's wait,
 //! waits here with every tick behind it until what it missed arrives late
 //! — the late command's stamps and the late estimate itself are then put
-//! on it — or a later tick's command arrives on time: messages come in tick
+//! on it — or a later tick has both its messages: they come in tick
 //! order, so that settles every earlier tick. In lockstep nothing ever
 //! waits. At most [`MAX_PENDING_TICKS`] are held (the run fails after
 //! `[timing] max_consecutive_misses` misses in a row long before): memory
@@ -73,14 +73,17 @@ impl<'a> Pending<'a> {
         }
     }
 
-    /// Add a finished tick; hand on every tick that is now final.
+    /// Add a finished tick; hand on every tick that is now final. Messages
+    /// come in tick order, so once a tick has everything it waited for,
+    /// nothing more can come for any tick before it: those go too.
     pub fn push(&mut self, record: TickRecord) -> Result<(), RunError> {
-        let answered = !record.timing.missed;
         self.ticks.push_back(record);
-        if answered {
-            return self.flush();
+        if let Some(last) = self.ticks.iter().rposition(settled) {
+            for _ in 0..=last {
+                self.emit_front()?;
+            }
         }
-        while self.ticks.len() > MAX_PENDING_TICKS || self.ticks.front().is_some_and(settled) {
+        while self.ticks.len() > MAX_PENDING_TICKS {
             self.emit_front()?;
         }
         Ok(())
@@ -100,5 +103,41 @@ impl<'a> Pending<'a> {
             self.emit_front()?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::commands::run::{execute, Transport};
+    use crate::scheduler::Mode;
+
+    #[test]
+    fn a_tick_waits_for_its_late_estimate_and_then_holds_the_real_one() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/golden/paper-demo-60.toml");
+        let mut scn = crate::scenario::load_scenario(path.as_ref()).unwrap();
+        scn.clock.duration_s = 3.0;
+        let records = execute(&scn, &Transport::Inproc, Mode::Lockstep).unwrap().records;
+        let (real, mut missed, next) = (records[1].estimate, records[1], records[2]);
+        missed.estimate = Estimate { tick: 1, ..Default::default() };
+        missed.timing.missed = true;
+        missed.timing.estimate_missing = true;
+        let mut out = Vec::new();
+        let mut sink = |r: &TickRecord| {
+            out.push(*r);
+            Ok(())
+        };
+        let mut p = Pending::new(&mut sink);
+        p.push(records[0]).unwrap();
+        p.push(missed).unwrap();
+        assert_eq!(p.emitted, 1, "the tick waits for what it missed");
+        p.take_late_estimates(&mut vec![real]);
+        p.stamp_late_commands(&mut vec![Command { tick: 1, publish_mono_ns: 7, received_mono_ns: 5, ..Default::default() }]);
+        p.push(next).unwrap();
+        assert_eq!(p.emitted, 3);
+        drop(p);
+        let got = &out[1];
+        assert!(got.timing.estimate_late && got.estimate == real, "the late estimate is the record's");
+        assert_eq!((got.timing.late_command_received_mono_ns, got.timing.late_command_input_mono_ns), (7, 5));
     }
 }

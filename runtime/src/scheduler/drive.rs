@@ -246,6 +246,9 @@ fn drive_ticks(
         // delay the next release by their cost.
         let est_deadline = deadline.map(|d| d + (period_wall_ns - budget_ns) / 2);
         let estimate = receive_for(estimates, "estimator", k, est_deadline, watch, Some(&mut late_estimates))?;
+        for e in &late_estimates {
+            finite.check(e, "estimate", e.tick)?;
+        }
         pending.take_late_estimates(&mut late_estimates);
         timing.estimate_missing = estimate.is_none();
         let estimate = estimate.unwrap_or(Estimate { tick: k, t_ns: sample.t_ns, ..Default::default() });

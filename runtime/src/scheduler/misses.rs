@@ -62,7 +62,7 @@ impl Misses {
         let late_ms = self.worst_release_late_ns as f64 * 1e-6;
         if sched >= est.max(ctl) {
             let why = format!(
-                "{sched} of them were released after their own deadline (up to {late_ms:.1} ms late): the scheduler was starved of the CPU, not a node too slow (try --realtime, or a longer period)"
+                "{sched} of them were released after their own deadline (up to {late_ms:.1} ms late): the scheduler was starved of the CPU, not a node too slow (a longer period, --realtime, fewer competing processes; on a VM, CPU steal shows in /proc/stat)"
             );
             ("scheduler", why)
         } else if est >= ctl {

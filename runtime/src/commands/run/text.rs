@@ -159,7 +159,7 @@ fn print_blame(b: &crate::run_report::BlameSummary) {
             .map(|k| format!("{} {}", k.words(), c.dominant_ticks.get(*k)))
             .collect();
         println!(
-            "    blame: {name:<21}{} ticks, dominant cause {} (ticks dominated: {})",
+            "    blame: {name:<22}{} ticks, dominant cause {} (ticks dominated: {})",
             c.ticks,
             dominant.words(),
             split.join(", ")

@@ -61,6 +61,16 @@ fn lockstep_refuses_a_time_limit_and_replay_of_late_fallbacks_compares_the_ticks
     let o = finepoint(&["run", "configs/paper-demo.toml", "--set", "controller.solve_time_limit_s=0.01", "--out", out]);
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("solve_time_limit_s"));
+    // A margin that leaves no time before the deadline (1 ms ticks, a 0.5 ms
+    // deadline) is refused before anything runs, naming the key.
+    let margin = ["--mode", "paced", "--speedup", "1000", "--set", "timing.publish_margin_s=0.0005", "--out", out];
+    let o = finepoint(&[&["run", "configs/paper-demo.toml"], &margin[..]].concat());
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("timing.publish_margin_s"), "{}", String::from_utf8_lossy(&o.stderr));
+    // The removed share of the budget is refused by name, not ignored.
+    let o = finepoint(&["run", "configs/paper-demo.toml", "--set", "controller.solve_time_fraction=0.5", "--out", out]);
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("controller.solve_time_fraction"));
     // A paced recording whose solves all reach their budget: the header
     // carries the cap, and replay (no budget) compares the ticks before the
     // first late fallback instead of calling the QP's command a change of behaviour.

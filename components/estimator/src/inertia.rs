@@ -115,15 +115,6 @@ impl InertiaKnowledge {
         }
         e
     }
-
-    /// The believed inertia J + ΔJ(ξ) (body frame, kg·m²) for estimate ξ.
-    pub fn corrected_inertia(&self, inertia: &Matrix3<f64>, xi: &SVector<f64, N_INERTIA>) -> Matrix3<f64> {
-        let mut j = *inertia;
-        for (k, d) in self.d_inertia.iter().enumerate() {
-            j += d * xi[k];
-        }
-        j
-    }
 }
 
 #[cfg(test)]

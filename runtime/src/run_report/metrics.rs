@@ -100,13 +100,6 @@ pub struct TruthFrame {
     pub torque_map: Matrix3<f64>,
 }
 
-impl TruthFrame {
-    /// The frame of a perfect flight model: body frame, identity map.
-    pub fn exact() -> Self {
-        Self { telescope_mount: UnitQuaternion::identity(), torque_map: Matrix3::identity() }
-    }
-}
-
 /// Metrics for tick `k` (`prev_disturbance` is the true torque at t_k−1 for
 /// τ̇; `frame` maps the truth into the flight side's definitions); no blame
 /// (the running statistics add it).

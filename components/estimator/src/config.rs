@@ -235,6 +235,12 @@ pub struct SensorModel {
     /// The stated 1σ per axis of the star tracker's alignment relative to
     /// the telescope, rad (the filter estimates it; 0: believed exact).
     pub star_tracker_alignment_sigma_rad: f64,
+    /// Spectral density of the actuators' white torque noise in body axes,
+    /// (N·m)²/Hz, as the flight model states it: reaction wheels of noise
+    /// density ρ on spin axes a_j give ρ² Σ_j a_j a_jᵀ; the ideal torquer 0.
+    /// The filter's rate noise gains J⁻¹ S J⁻¹ (anisotropic: a small
+    /// moment feels the noise most).
+    pub actuator_torque_noise_b: Matrix3<f64>,
 }
 
 impl SensorModel {
@@ -254,6 +260,7 @@ impl SensorModel {
             inertia_moment_sigma: 0.0,
             inertia_axis_sigma_rad: 0.0,
             star_tracker_alignment_sigma_rad: 0.0,
+            actuator_torque_noise_b: Matrix3::zeros(),
         }
     }
 }

@@ -69,5 +69,5 @@ pub use gate::{chi_square_threshold, GateThresholds, RejectedFlags, Rejections};
 pub use inertia::{InertiaKnowledge, N_INERTIA};
 pub use input::TorqueInput;
 pub use jump::jump_covariance;
-pub use model::{discretize, error_dynamics, ALIGN, N, XI};
+pub use model::{discretize, error_dynamics, ProcessNoise, ALIGN, N, XI};
 pub use transition::Transition;

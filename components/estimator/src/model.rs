@@ -23,6 +23,30 @@ pub const XI: usize = 15;
 /// the telescope (a constant; module `update`, `Row::star_tracker`).
 pub const ALIGN: usize = 21;
 
+/// The process-noise spectral densities of the error state's driven blocks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProcessNoise {
+    /// Angular-acceleration noise on δω, (rad/s)²/s, a full 3×3 density:
+    /// the unmodelled dynamics (isotropic) plus the actuators' white torque
+    /// noise mapped through J⁻¹ (anisotropic).
+    pub rate_b: Matrix3<f64>,
+    /// Gyro rate random walk on δb, (rad/s)²/s per axis.
+    pub bias: f64,
+    /// Torque random walk on δτ, (N·m)²/s per axis.
+    pub torque: f64,
+    /// Torque-rate random walk on δτ̇, (N·m/s)²/s per axis.
+    pub torque_rate: f64,
+}
+
+impl ProcessNoise {
+    /// Isotropic densities per block θ, ω, b, τ, τ̇ (θ must be 0: the
+    /// attitude error has no direct noise).
+    pub fn diagonal(q: [f64; 5]) -> Self {
+        debug_assert_eq!(q[0], 0.0, "the attitude block has no direct noise");
+        Self { rate_b: Matrix3::from_diagonal_element(q[1]), bias: q[2], torque: q[3], torque_rate: q[4] }
+    }
+}
+
 /// Continuous error dynamics F and process noise spectral density Q_c at
 /// body rate `omega`, with stored wheel momentum `h_b_nms` (body frame,
 /// N·m·s): J ω̇ = τ − ω × (J ω + h), the gyroscopic coupling the wheels'
@@ -33,7 +57,7 @@ pub fn error_dynamics(
     inertia_inv: &Matrix3<f64>,
     omega: &Vector3<f64>,
     h_b_nms: &Vector3<f64>,
-    q_diag: [f64; 5],
+    noise: &ProcessNoise,
 ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
     let mut f = SMatrix::<f64, N, N>::zeros();
     let wx = omega.cross_matrix();
@@ -44,10 +68,11 @@ pub fn error_dynamics(
     f.fixed_view_mut::<3, 3>(3, 9).copy_from(inertia_inv);
     f.fixed_view_mut::<3, 3>(9, 12).copy_from(&Matrix3::identity());
     let mut qc = SMatrix::<f64, N, N>::zeros();
-    // Blocks: θ (no direct noise), ω, b, τ, τ̇; ξ has none.
-    for (block, q) in q_diag.iter().enumerate() {
+    // Blocks: θ (no direct noise), ω (full 3×3), b, τ, τ̇; ξ and δm have none.
+    qc.fixed_view_mut::<3, 3>(3, 3).copy_from(&noise.rate_b);
+    for (block, q) in [(2, noise.bias), (3, noise.torque), (4, noise.torque_rate)] {
         for i in 0..3 {
-            qc[(3 * block + i, 3 * block + i)] = *q;
+            qc[(3 * block + i, 3 * block + i)] = q;
         }
     }
     (f, qc)

@@ -16,7 +16,7 @@
 //! exact "exact" is); above `max_rate` the exact discretisation is computed
 //! for the period instead.
 
-use crate::model::{discretize, error_dynamics, N};
+use crate::model::{discretize, error_dynamics, ProcessNoise, N};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 type Mat = SMatrix<f64, N, N>;
@@ -27,7 +27,7 @@ type Mat = SMatrix<f64, N, N>;
 pub struct Transition {
     inertia: Matrix3<f64>,
     inertia_inv: Matrix3<f64>,
-    q_diag: [f64; 5],
+    noise: ProcessNoise,
     dt_s: f64,
     max_rate_rad_s: f64,
     phi0: Mat,
@@ -40,11 +40,11 @@ pub struct Transition {
 
 impl Transition {
     /// Precompute the expansion for inertia `inertia` (and its inverse),
-    /// process-noise densities `q_diag` (blocks θ, ω, b, τ, τ̇) and period
-    /// `dt_s`; `max_rate_rad_s` = 0 means always exact.
-    pub fn new(inertia: &Matrix3<f64>, inertia_inv: &Matrix3<f64>, q_diag: [f64; 5], dt_s: f64, max_rate_rad_s: f64) -> Self {
+    /// process-noise densities `noise` and period `dt_s`; `max_rate_rad_s`
+    /// = 0 means always exact.
+    pub fn new(inertia: &Matrix3<f64>, inertia_inv: &Matrix3<f64>, noise: ProcessNoise, dt_s: f64, max_rate_rad_s: f64) -> Self {
         let exact = |w: Vector3<f64>| {
-            let (f, qc) = error_dynamics(inertia, inertia_inv, &w, &Vector3::zeros(), q_diag);
+            let (f, qc) = error_dynamics(inertia, inertia_inv, &w, &Vector3::zeros(), &noise);
             discretize(&f, &qc, dt_s)
         };
         let (phi0, mut qd0) = exact(Vector3::zeros());
@@ -66,7 +66,7 @@ impl Transition {
             // (≈ 2e-8 relative away) than at any ‖ω‖ ≳ 1e-8 rad/s.
             qd0 = qd_mean;
         }
-        Self { inertia: *inertia, inertia_inv: *inertia_inv, q_diag, dt_s, max_rate_rad_s, phi0, qd0, dphi, dqd, momentum: None }
+        Self { inertia: *inertia, inertia_inv: *inertia_inv, noise, dt_s, max_rate_rad_s, phi0, qd0, dphi, dqd, momentum: None }
     }
 
     /// Whether Φ, Q_d at rate `omega` come from the expansion (else exact).
@@ -79,7 +79,7 @@ impl Transition {
     /// `max_rate`, else Van Loan's exact discretisation.
     pub fn at(&mut self, omega: &Vector3<f64>, h_b_nms: &Vector3<f64>) -> (Mat, Mat) {
         if !self.is_linearised(omega) {
-            let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, omega, h_b_nms, self.q_diag);
+            let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, omega, h_b_nms, &self.noise);
             return discretize(&f, &qc, self.dt_s);
         }
         let (mut phi, mut qd) = if *h_b_nms == Vector3::zeros() { (self.phi0, self.qd0) } else { self.at_momentum(h_b_nms) };
@@ -97,7 +97,7 @@ impl Transition {
                 return (*phi, *qd);
             }
         }
-        let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, &Vector3::zeros(), h, self.q_diag);
+        let (f, qc) = error_dynamics(&self.inertia, &self.inertia_inv, &Vector3::zeros(), h, &self.noise);
         let (phi, qd) = discretize(&f, &qc, self.dt_s);
         self.momentum = Some((*h, phi, qd));
         (phi, qd)

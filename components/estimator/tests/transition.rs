@@ -4,7 +4,7 @@
 //! exact discretisation to second order in ‖ω‖·dt, far better than
 //! ignoring the rate would; above the configured rate it is exact.
 
-use finepoint_estimator::{discretize, error_dynamics, Transition, N};
+use finepoint_estimator::{discretize, error_dynamics, ProcessNoise, Transition, N};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 fn inertia() -> Matrix3<f64> {
@@ -12,11 +12,13 @@ fn inertia() -> Matrix3<f64> {
     Matrix3::new(0.0417, 0.002, -0.001, 0.002, 0.0833, 0.0015, -0.001, 0.0015, 0.1083)
 }
 
-const Q: [f64; 5] = [0.0, 1e-18, 1e-19, 1e-22, 9e-24];
+fn q() -> ProcessNoise {
+    ProcessNoise::diagonal([0.0, 1e-18, 1e-19, 1e-22, 9e-24])
+}
 
 fn exact(w: &Vector3<f64>, dt: f64) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
     let j = inertia();
-    let (f, qc) = error_dynamics(&j, &j.try_inverse().unwrap(), w, &Vector3::zeros(), Q);
+    let (f, qc) = error_dynamics(&j, &j.try_inverse().unwrap(), w, &Vector3::zeros(), &q());
     discretize(&f, &qc, dt)
 }
 
@@ -28,7 +30,7 @@ fn rel(a: &SMatrix<f64, N, N>, b: &SMatrix<f64, N, N>) -> f64 {
 fn at_zero_rate_it_is_the_closed_form_chain() {
     let (j, dt) = (inertia(), 0.5);
     let ji = j.try_inverse().unwrap();
-    let mut t = Transition::new(&j, &ji, Q, dt, 1e-4);
+    let mut t = Transition::new(&j, &ji, q(), dt, 1e-4);
     let (phi, _) = t.at(&Vector3::zeros(), &Vector3::zeros());
     // e^{F dt} with F nilpotent: θ ← ω dt, θ ← τ J⁻¹dt²/2, θ ← τ̇ J⁻¹dt³/6,
     // ω ← τ J⁻¹dt, ω ← τ̇ J⁻¹dt²/2, τ ← τ̇ dt; identity on the diagonal.
@@ -47,7 +49,7 @@ fn at_zero_rate_it_is_the_closed_form_chain() {
 fn first_order_in_rate_matches_van_loan() {
     let (j, dt) = (inertia(), 1.0);
     let ji = j.try_inverse().unwrap();
-    let mut t = Transition::new(&j, &ji, Q, dt, 1e-4);
+    let mut t = Transition::new(&j, &ji, q(), dt, 1e-4);
     let (phi0, qd0) = exact(&Vector3::zeros(), dt);
     for (k, mag) in [1e-7, 1e-6, 1e-5, 1e-4].into_iter().enumerate() {
         let dir = Vector3::new(0.3 + k as f64, -0.7, 0.5 * k as f64 - 0.2).normalize();

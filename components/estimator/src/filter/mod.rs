@@ -13,7 +13,7 @@ use crate::inertia::{InertiaKnowledge, N_INERTIA};
 use crate::input::TorqueInput;
 use crate::jump::jump_covariance;
 use crate::means::PeriodMeans;
-use crate::model::{ALIGN, N, XI};
+use crate::model::{ProcessNoise, ALIGN, N, XI};
 use crate::transition::Transition;
 use crate::update::{fuse_gated, Fused, Row};
 use finepoint_plant::attitude::RigidBody;
@@ -130,15 +130,14 @@ impl Mekf {
             star_tracker_d2: chi_square_threshold(3, cfg.star_tracker_gate_probability).expect("validated probability"),
             telescope_d2: chi_square_threshold(2, cfg.telescope_gate_probability).expect("validated probability"),
         };
-        let q_diag = [
-            0.0,
-            cfg.rate_noise_rad_s_per_rts.powi(2),
-            model.gyro_sigma_u.powi(2),
-            cfg.torque_noise_nm_per_rts.powi(2),
-            cfg.torque_rate_noise_nm_s_per_rts.powi(2),
-        ];
-        let transition =
-            Transition::new(&model.inertia_b_kg_m2, &inertia_inv, q_diag, dt_s, cfg.transition_linear_max_rate_rad_s);
+        let noise = ProcessNoise {
+            rate_b: Matrix3::from_diagonal_element(cfg.rate_noise_rad_s_per_rts.powi(2))
+                + inertia_inv * model.actuator_torque_noise_b * inertia_inv.transpose(),
+            bias: model.gyro_sigma_u.powi(2),
+            torque: cfg.torque_noise_nm_per_rts.powi(2),
+            torque_rate: cfg.torque_rate_noise_nm_s_per_rts.powi(2),
+        };
+        let transition = Transition::new(&model.inertia_b_kg_m2, &inertia_inv, noise, dt_s, cfg.transition_linear_max_rate_rad_s);
         let drift = DriftWindow::new(
             cfg.drift_window as usize,
             chi_square_threshold(2 * cfg.drift_window.max(1), cfg.drift_probability).expect("validated probability"),

@@ -15,9 +15,7 @@
 //!    `torque_b_nm`, which the estimator learns the torque from);
 //! 3. each wheel's command adds the flight model's bearing friction at its
 //!    measured speed (the motor overcomes it: the rotor and the body then
-//!    feel the allocated torque) and is rounded to the drive's LSB, the
-//!    wheels together, so that their rounding errors cancel as far as the
-//!    layout allows ([`rounding`]); the
+//!    feel the allocated torque) and is rounded to the drive's LSB; the
 //!    net torque these commands give ([`WheelCommand::achieved_b_nm`]) is
 //!    what the `Command` reports, so a scaled or rounded command is what
 //!    the estimator propagates with;
@@ -47,7 +45,6 @@
 
 pub mod allocation;
 pub mod momentum;
-pub mod rounding;
 pub mod torque_box;
 
 pub use allocation::{WheelAllocator, WheelTorques};
@@ -182,19 +179,13 @@ impl WheelCommander {
         let wheels = self.allocator.allocate(&(torque_b_nm - magnetic + gyroscopic), speed_rad_s);
         let mut wheel_torque_nm = wheels.torque_nm;
         let limit = self.set.torque_limit_nm;
-        let n = self.allocator.count();
-        let mut friction_nm = [0.0; 4];
-        for j in 0..n {
+        let mut achieved_b_nm = magnetic - gyroscopic;
+        for (j, (t, w)) in wheel_torque_nm.iter_mut().zip(speed_rad_s).enumerate().take(self.allocator.count()) {
             // The motor also overcomes the bearing (the box leaves room for
             // it), in the drive's own resolution (the flight model's LSB).
-            friction_nm[j] = self.set.friction_nm(speed_rad_s[j]);
-            let c = wheel_torque_nm[j] - friction_nm[j];
-            wheel_torque_nm[j] = if c.is_finite() { c.clamp(-limit, limit) } else { 0.0 };
-        }
-        rounding::round_jointly(&mut wheel_torque_nm, &self.axes_b[..n], self.set.torque_lsb_nm, limit, &Vector3::repeat(1.0));
-        let mut achieved_b_nm = magnetic - gyroscopic;
-        for j in 0..n {
-            achieved_b_nm -= self.axes_b[j] * (wheel_torque_nm[j] + friction_nm[j]);
+            let friction = self.set.friction_nm(*w);
+            *t = self.set.quantize_nm((*t - friction).clamp(-limit, limit));
+            achieved_b_nm -= self.axes_b[j] * (*t + friction);
         }
         WheelCommand {
             achieved_b_nm,

@@ -194,6 +194,9 @@ struct RunArgs {
     /// Record every message of the run into this log (FILE.fplog)
     #[arg(long)]
     record: Option<PathBuf>,
+    /// Also write the run as MCAP (FILE.mcap, for Foxglove / PlotJuggler): every channel, the truth and the latency split, per tick (docs/mcap.md)
+    #[arg(long)]
+    mcap: Option<PathBuf>,
     /// iceoryx2: do not start this node; wait for an external process to take its place (docs/wire-contract.md)
     #[arg(long, value_enum, value_delimiter = ',')]
     external: Vec<RoleArg>,
@@ -224,6 +227,9 @@ struct LogArgs {
     /// Export each channel as CSV into this directory
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Export the log as MCAP into this file (for Foxglove / PlotJuggler; docs/mcap.md)
+    #[arg(long, conflicts_with = "scenario")]
+    mcap: Option<PathBuf>,
     /// Print the recorded (resolved) scenario as TOML instead of the header
     #[arg(long, conflicts_with = "csv")]
     scenario: bool,
@@ -427,7 +433,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 return Ok(ExitCode::FAILURE);
             }
         }
-        Command::Log(a) => replay::run_log(&a.log, a.csv.as_ref(), a.scenario)?,
+        Command::Log(a) => replay::run_log(&a.log, a.csv.as_ref(), a.mcap.as_ref(), a.scenario)?,
         Command::Scenario(a) => scenario::run(a.resolve.as_deref(), &overrides(&a.set)?)?,
         Command::Bench { kind: bench_cli::BenchKind::Mpc(a) } => {
             let set = overrides(a.set())?;
@@ -494,6 +500,7 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
                 out: a.out,
                 json: a.json,
                 record: a.record,
+                mcap: a.mcap,
                 stop: Some(Arc::clone(&sig.stop)),
                 overrides: set,
                 realtime: a.realtime,

@@ -9,23 +9,14 @@
 //! package. Without one every test here prints SKIPPED and passes.
 
 mod external_common;
+mod support;
 use external_common::*;
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
 
 /// A Python interpreter that can `import iceoryx2`, or None (SKIPPED).
 fn python() -> Option<String> {
-    let candidates = std::env::var("FINEPOINT_PYTHON").into_iter().chain(["python3".to_string()]);
-    for py in candidates {
-        let ok = Command::new(&py).args(["-c", "import iceoryx2"]).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
-        if ok {
-            return Some(py);
-        }
-    }
-    eprintln!(
-        "\n*** SKIPPED tests/external_python.rs: no Python with the `iceoryx2` package (set FINEPOINT_PYTHON, or `pip install iceoryx2==0.10.0`; .ci/run does it) ***\n"
-    );
-    None
+    support::python_with("FINEPOINT_PYTHON", "iceoryx2", "tests/external_python.rs", "`pip install iceoryx2==0.10.0`")
 }
 
 /// Start the example with the environment the scheduler printed, plus `extra`.

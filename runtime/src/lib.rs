@@ -15,6 +15,7 @@
 pub mod campaign;
 pub mod commands;
 pub mod disturbance_campaign;
+pub mod mcap_export;
 pub mod nodes;
 pub mod output;
 pub mod pace;

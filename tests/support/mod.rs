@@ -120,3 +120,22 @@ pub fn summary(dir: &Path) -> serde_json::Value {
     let path = dir.join("summary.json");
     serde_json::from_slice(&std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
 }
+
+/// A Python interpreter that can `import module`: the one `env_var` names
+/// (`.ci/run` sets it to a venv it installs into), else `python3` if it has
+/// the package; else None after a loud SKIPPED line naming `test` and how
+/// to `install` the package.
+pub fn python_with(env_var: &str, module: &str, test: &str, install: &str) -> Option<String> {
+    for py in std::env::var(env_var).into_iter().chain(["python3".to_string()]) {
+        let import = format!("import {module}");
+        let ok = Command::new(&py).args(["-c", &import]).stderr(Stdio::null()).status().is_ok_and(|s| s.success());
+        if ok {
+            return Some(py);
+        }
+    }
+    let package = module.split('.').next().unwrap_or(module);
+    eprintln!(
+        "\n*** SKIPPED {test}: no Python with the `{package}` package (set {env_var}, or {install}; .ci/run does it) ***\n"
+    );
+    None
+}

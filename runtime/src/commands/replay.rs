@@ -65,9 +65,12 @@ pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
 }
 
 /// Print a log's header and per-channel counts (or, with `scenario`, the
-/// recorded scenario as TOML); optionally export CSV.
-pub fn run_log(path: &Path, csv: Option<&PathBuf>, scenario: bool) -> Result<(), CommandError> {
+/// recorded scenario as TOML); optionally export CSV and MCAP.
+pub fn run_log(path: &Path, csv: Option<&PathBuf>, mcap: Option<&PathBuf>, scenario: bool) -> Result<(), CommandError> {
     let (log, damage) = read_log_prefix(path)?;
+    if let Some(out) = mcap {
+        check_mcap_path(out)?;
+    }
     let h = &log.header;
     if scenario {
         // As recorded: the resolved scenario the run used, `--set` overrides listed in `overrides`.
@@ -95,8 +98,43 @@ pub fn run_log(path: &Path, csv: Option<&PathBuf>, scenario: bool) -> Result<(),
             eprintln!("wrote {}", p.display());
         }
     }
+    if let Some(out) = mcap {
+        write_mcap(&log, path, out)?;
+    }
     match damage {
         None => Ok(()),
         Some(e) => Err(e.into()),
     }
+}
+
+/// Refuse an MCAP path that cannot be written (exit 2, before any work):
+/// a directory, or a file in a folder that does not exist.
+pub fn check_mcap_path(out: &Path) -> Result<(), CommandError> {
+    let unwritable = |why: &str| CommandError::Usage(format!("`--mcap` {}: cannot be written: {why}", out.display()));
+    if out.is_dir() {
+        return Err(unwritable("it is a directory; name a file, e.g. run.mcap"));
+    }
+    match out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        Some(dir) if !dir.is_dir() => Err(unwritable(&format!("the folder {} does not exist", dir.display()))),
+        _ => Ok(()),
+    }
+}
+
+fn write_mcap(log: &crate::record::Log, path: &Path, out: &Path) -> Result<(), CommandError> {
+    use crate::mcap_export::{export_log, LogExportError, McapExportError};
+    let done = export_log(log, path, out).map_err(|e| match e {
+        LogExportError::Scenario(e) => CommandError::Scenario(e),
+        LogExportError::Plant(e) => CommandError::Run(e),
+        LogExportError::Mcap(e @ McapExportError::Create { .. }) => CommandError::Usage(e.to_string()),
+        LogExportError::Mcap(e) => CommandError::Run(crate::scheduler::RunError::Record(e.to_string())),
+    })?;
+    if let Some(d) = &done.truth_mismatch {
+        eprintln!(
+            "note: this build's plant does not reproduce the log's sensor samples (tick {}, field {}: was {}, is now {}): \
+             the truth channels are left out (see `finepoint replay --full`)",
+            d.tick, d.field, d.old, d.new
+        );
+    }
+    eprintln!("wrote {} ({} ticks, {} messages)", done.path.display(), done.ticks, done.messages);
+    Ok(())
 }

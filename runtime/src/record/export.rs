@@ -1,9 +1,11 @@
 //! `finepoint log --csv DIR`: each channel as a CSV file, one column per
 //! deterministic field element plus the timing stamps.
 
-use super::reader::Log;
+use super::fields::{applied_columns, field_values, Exported};
+use super::format::Applied;
+use super::reader::{Log, LoggedTick};
 use crate::output::{OutputDir, OutputError};
-use finepoint_msgs::{Deterministic, FieldKind};
+use finepoint_msgs::Deterministic;
 use std::path::PathBuf;
 
 fn header<T: Deterministic>(timing: &[&str]) -> Vec<String> {
@@ -20,21 +22,7 @@ fn header<T: Deterministic>(timing: &[&str]) -> Vec<String> {
 }
 
 fn values<T: Deterministic>(m: &T, timing: &[u64]) -> Vec<String> {
-    let mut b = Vec::new();
-    m.write_deterministic(&mut b);
-    let mut out = Vec::new();
-    let mut off = 0;
-    for f in T::FIELDS {
-        for _ in 0..f.count {
-            let s = &b[off..off + f.kind.size()];
-            out.push(match f.kind {
-                FieldKind::U64 => u64::from_le_bytes(s.try_into().expect("8")).to_string(),
-                FieldKind::U32 => u32::from_le_bytes(s.try_into().expect("4")).to_string(),
-                FieldKind::F64 => f64::from_le_bytes(s.try_into().expect("8")).to_string(),
-            });
-            off += f.kind.size();
-        }
-    }
+    let mut out: Vec<String> = field_values(m).iter().flat_map(|(_, e)| e.iter().map(|v| v.to_string())).collect();
     out.extend(timing.iter().map(|t| t.to_string()));
     out
 }
@@ -51,58 +39,27 @@ fn write(out: &OutputDir, name: &str, header: Vec<String>, rows: Vec<Vec<String>
     out.write_bytes(name, &bytes)
 }
 
+fn channel<T: Exported>(
+    out: &OutputDir,
+    name: &str,
+    t: &[LoggedTick],
+    pick: fn(&LoggedTick) -> &T,
+) -> Result<PathBuf, OutputError> {
+    write(out, name, header::<T>(T::TIMING), t.iter().map(|x| values(pick(x), &pick(x).timing())).collect())
+}
+
 /// Write sensors.csv, estimate.csv, command.csv and applied.csv.
 pub fn export_csv(log: &Log, out: &OutputDir) -> Result<Vec<PathBuf>, OutputError> {
-    use finepoint_msgs::{Command, Estimate, SensorSample};
     let t = &log.ticks;
     Ok(vec![
-        write(
-            out,
-            "sensors.csv",
-            header::<SensorSample>(&["publish_mono_ns"]),
-            t.iter().map(|x| values(&x.sample, &[x.sample.publish_mono_ns])).collect(),
-        )?,
-        write(
-            out,
-            "estimate.csv",
-            header::<Estimate>(&["compute_ns", "received_mono_ns", "publish_mono_ns"]),
-            t.iter()
-                .map(|x| values(&x.estimate, &[x.estimate.compute_ns, x.estimate.received_mono_ns, x.estimate.publish_mono_ns]))
-                .collect(),
-        )?,
-        write(
-            out,
-            "command.csv",
-            header::<Command>(&["solve_ns", "compute_ns", "received_mono_ns", "publish_mono_ns"]),
-            t.iter()
-                .map(|x| {
-                    values(
-                        &x.command,
-                        &[x.command.solve_ns, x.command.compute_ns, x.command.received_mono_ns, x.command.publish_mono_ns],
-                    )
-                })
-                .collect(),
-        )?,
+        channel(out, "sensors.csv", t, |x| &x.sample)?,
+        channel(out, "estimate.csv", t, |x| &x.estimate)?,
+        channel(out, "command.csv", t, |x| &x.command)?,
         write(
             out,
             "applied.csv",
-            ["tick", "torque_x_nm", "torque_y_nm", "torque_z_nm", "command_missed", "estimate_missing", "switch_steps"]
-                .map(String::from)
-                .to_vec(),
-            t.iter()
-                .map(|x| {
-                    let a = &x.applied;
-                    vec![
-                        x.tick.to_string(),
-                        a.torque_b_nm[0].to_string(),
-                        a.torque_b_nm[1].to_string(),
-                        a.torque_b_nm[2].to_string(),
-                        (a.flags & 1).to_string(),
-                        ((a.flags >> 1) & 1).to_string(),
-                        a.switch_steps.to_string(),
-                    ]
-                })
-                .collect(),
+            applied_columns(0, &Applied::default()).map(|(n, _)| n.to_string()).to_vec(),
+            t.iter().map(|x| applied_columns(x.tick, &x.applied).map(|(_, v)| v.to_string()).to_vec()).collect(),
         )?,
     ])
 }

@@ -18,14 +18,18 @@
 
 mod diff;
 mod export;
+mod fields;
 mod format;
 mod reader;
 mod replay;
+mod rerun;
 mod writer;
 
 pub use diff::{first_difference, DiffSummary, Difference, Extreme};
 pub use export::export_csv;
+pub use fields::{applied_columns, field_values, Exported, FieldValue};
 pub use format::{Applied, Channel, LogHeader, FORMAT_VERSION, MAGIC};
 pub use reader::{parse_log_prefix, read_log, read_log_prefix, Log, LogError, LoggedTick};
 pub use replay::{replay, replay_with_stop, ReplayError, ReplayReport};
-pub use writer::LogWriter;
+pub use rerun::{PlantRerun, RerunTick};
+pub use writer::{applied_of, partial_path, LogWriter};

@@ -6,8 +6,8 @@
 use super::diff::{DiffSummary, Difference};
 use super::format::Applied;
 use super::reader::{Log, LoggedTick};
+use super::rerun::PlantRerun;
 use crate::nodes::Ticked;
-use crate::plant_sim::{ActuatorCommand, PlantSim};
 use crate::scenario::{parse_scenario, Scenario};
 use crate::scheduler::{receive_for, with_inproc_nodes, with_ipc_nodes, Ports, RunError, Transport};
 use finepoint_msgs::SensorSample;
@@ -45,12 +45,10 @@ pub enum ReplayError {
 }
 
 fn replay_plant(scn: &Scenario, ticks: &[LoggedTick]) -> Result<DiffSummary, ReplayError> {
-    let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
+    let mut plant = PlantRerun::new(scn)?;
     let mut summary = DiffSummary::default();
     for t in ticks {
-        let (sample, _) = plant.sample();
-        summary.add(t.tick, "sensors", &t.sample, &sample);
-        plant.advance(&ActuatorCommand::from_command(&t.command), t.applied.switch_steps as usize);
+        summary.add(t.tick, "sensors", &t.sample, &plant.step(t).sample);
     }
     Ok(summary)
 }

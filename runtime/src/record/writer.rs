@@ -9,6 +9,26 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+/// The applied record of a finished tick: the torque produced, the
+/// missed-deadline flags and the switch step.
+pub fn applied_of(r: &TickRecord) -> Applied {
+    let mut flags = 0;
+    if r.timing.missed {
+        flags |= Applied::COMMAND_MISSED;
+    }
+    if r.timing.estimate_missing {
+        flags |= Applied::ESTIMATE_MISSING;
+    }
+    Applied { torque_b_nm: r.applied_b_nm.into(), flags, switch_steps: r.interval.switch_steps }
+}
+
+/// Where a file is written until it is complete: `FILE.partial`.
+pub fn partial_path(path: &Path) -> PathBuf {
+    let mut partial = path.as_os_str().to_owned();
+    partial.push(".partial");
+    PathBuf::from(partial)
+}
+
 /// An open log.
 pub struct LogWriter {
     out: BufWriter<File>,
@@ -33,9 +53,7 @@ impl Drop for LogWriter {
 impl LogWriter {
     /// Start a log at `path` with `header`.
     pub fn create(path: &Path, header: &LogHeader) -> std::io::Result<Self> {
-        let mut partial = path.as_os_str().to_owned();
-        partial.push(".partial");
-        let partial = PathBuf::from(partial);
+        let partial = partial_path(path);
         let mut out = BufWriter::new(File::create(&partial)?);
         let json = serde_json::to_vec(header).expect("the header serialises");
         out.write_all(&MAGIC)?;
@@ -71,15 +89,7 @@ impl LogWriter {
         self.record(Channel::Sensors, k, bytemuck::bytes_of(&r.sample))?;
         self.record(Channel::Estimate, k, bytemuck::bytes_of(&r.estimate))?;
         self.record(Channel::Command, k, bytemuck::bytes_of(&r.command))?;
-        let mut flags = 0;
-        if r.timing.missed {
-            flags |= Applied::COMMAND_MISSED;
-        }
-        if r.timing.estimate_missing {
-            flags |= Applied::ESTIMATE_MISSING;
-        }
-        let applied = Applied { torque_b_nm: r.applied_b_nm.into(), flags, switch_steps: r.interval.switch_steps };
-        self.record(Channel::Applied, k, bytemuck::bytes_of(&applied))
+        self.record(Channel::Applied, k, bytemuck::bytes_of(&applied_of(r)))
     }
 
     /// Records written so far.

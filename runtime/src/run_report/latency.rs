@@ -75,6 +75,12 @@ pub struct Latency {
     paced: bool,
 }
 
+/// The time from stamp `earlier` to stamp `later`, ns: None when either
+/// was never taken (0) or they are out of order.
+pub fn hop_ns(later: u64, earlier: u64) -> Option<u64> {
+    (later > 0 && earlier > 0 && later >= earlier).then(|| later - earlier)
+}
+
 fn put(h: &mut BTreeMap<&'static str, Histogram<u64>>, name: &str, ns: u64) {
     h.get_mut(name).expect("known histogram").saturating_record(ns.max(1));
 }
@@ -105,8 +111,8 @@ impl Latency {
     pub fn record(&mut self, r: &TickRecord) {
         let h = &mut self.histograms;
         let rec = |h: &mut BTreeMap<&'static str, Histogram<u64>>, name: &str, later: u64, earlier: u64| {
-            if later > 0 && earlier > 0 && later >= earlier {
-                put(h, name, later - earlier);
+            if let Some(ns) = hop_ns(later, earlier) {
+                put(h, name, ns);
             }
         };
         let (s, e, c, t) = (&r.sample, &r.estimate, &r.command, &r.timing);

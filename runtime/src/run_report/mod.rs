@@ -17,7 +17,7 @@ mod wheel_stats;
 pub use blame::{Blamer, Cause, MissClass, Spans, TickBlame, CAUSES};
 pub use blame_summary::{BlameSummary, ClassBlame, PerCause};
 pub use digest::{digest_log, Digester};
-pub use latency::{DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
+pub use latency::{hop_ns, DeadlineSummary, Latency, Percentiles, HISTOGRAMS, MISSED_TICKS_LISTED};
 pub use metrics::{estimate_status, estimate_status_of, tick_metrics, TickMetrics, TruthFrame};
 pub use misses::{MissRow, MissesWriter, MISSES_COLUMNS};
 pub use resolved::{controller_law, sensors_summary};

@@ -23,7 +23,7 @@ fn ns(t: Instant) -> u64 {
 fn main() {
     let scn = load_scenario(concat!(env!("CARGO_MANIFEST_DIR"), "/configs/paper-demo.toml").as_ref()).expect("paper-demo loads");
     let dir = tempfile::tempdir().expect("a temporary folder");
-    let mut hist = [(); 3].map(|_| Histogram::<u64>::new(3).expect("3 significant figures"));
+    let mut hist = [(); 3].map(|_| Histogram::<u64>::new_with_bounds(1, 60_000_000_000, 3).expect("1 ns to 60 s, 3 figures"));
     let (mut sums, mut finish_ns, mut bytes) = ([0u64; 2], [0u64; 2], [0u64; 2]);
     let mut ticks = 0u64;
     for run in 0..RUNS {
@@ -33,7 +33,7 @@ fn main() {
         let mut last = None::<Instant>;
         execute_with(&scn, &Transport::Inproc, Mode::Lockstep, &mut |r, m| {
             if let Some(t) = last {
-                hist[2].saturating_record(ns(t));
+                hist[2].saturating_record(ns(t).max(1));
             }
             let mut time_log = || {
                 let t = Instant::now();
@@ -53,7 +53,7 @@ fn main() {
                 log_ns = time_log();
             }
             for (i, v) in [log_ns, mcap_ns].into_iter().enumerate() {
-                hist[i].saturating_record(v);
+                hist[i].saturating_record(v.max(1));
                 sums[i] += v;
             }
             ticks += 1;

@@ -194,7 +194,7 @@ struct RunArgs {
     /// Record every message of the run into this log (FILE.fplog)
     #[arg(long)]
     record: Option<PathBuf>,
-    /// Also write the run as MCAP (FILE.mcap, for Foxglove / PlotJuggler): every channel, the truth and the latency split, per tick (docs/mcap.md)
+    /// Also write the run as MCAP (FILE.mcap, for Foxglove and other MCAP readers): every channel, the truth and the latency split, per tick (docs/mcap.md)
     #[arg(long)]
     mcap: Option<PathBuf>,
     /// iceoryx2: do not start this node; wait for an external process to take its place (docs/wire-contract.md)
@@ -227,7 +227,7 @@ struct LogArgs {
     /// Export each channel as CSV into this directory
     #[arg(long)]
     csv: Option<PathBuf>,
-    /// Export the log as MCAP into this file (for Foxglove / PlotJuggler; docs/mcap.md)
+    /// Export the log as MCAP into this file (for Foxglove and other MCAP readers; docs/mcap.md)
     #[arg(long, conflicts_with = "scenario")]
     mcap: Option<PathBuf>,
     /// Print the recorded (resolved) scenario as TOML instead of the header

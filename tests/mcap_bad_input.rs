@@ -39,8 +39,6 @@ fn log_mcap_into_a_missing_folder_or_a_directory_names_the_path() {
 fn run_mcap_to_an_unwritable_path_fails_before_the_run() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let read_only = dir.path().join("read-only");
-    std::fs::create_dir(&read_only).unwrap();
     let mcap = dir.path().join("no-such-folder/run.mcap");
     let base = ["run", "tests/golden/paper-demo-60.toml", "--transport", "inproc", "--out", out.to_str().unwrap(), "--mcap"];
     let err = refused(&[&base[..], &[mcap.to_str().unwrap()]].concat());

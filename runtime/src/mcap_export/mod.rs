@@ -1,6 +1,6 @@
 //! MCAP export of a run (`run --mcap OUT.mcap`) or a recorded log
-//! (`log FILE.fplog --mcap OUT.mcap`), for Foxglove, PlotJuggler and the
-//! ROS 2 tools: one channel per wire channel (sensors, estimate, command,
+//! (`log FILE.fplog --mcap OUT.mcap`), for Foxglove and other MCAP
+//! readers: one channel per wire channel (sensors, estimate, command,
 //! applied), the plant's truth (attitude as a `foxglove.PoseInFrame`;
 //! rate, disturbance and pointing errors) and the per-tick latency split.
 //! Every channel has a JSON Schema and JSON messages; log time is the

@@ -212,13 +212,12 @@ fn pointing_stays_at_or_below_total_sensing_over_1e_3_to_3_arcsec() {
         assert!((l["sensing_total_arcsec"].as_f64().unwrap() - total).abs() < 1e-12 * total);
         assert_eq!(l["failed"], 0, "{l}");
         let max = l["rms_los_arcsec"]["max"].as_f64().unwrap();
-        // Below ≈ 5.8e-3″ total the claim is out of this estimator's reach:
+        // Below ≈ 8.2e-3″ total the claim is out of this estimator's reach:
         // its modelled one-step prediction σ exceeds the sensing σ there
-        // (1.72σ at 1e-3″), and the loop tracks that prediction
+        // (1.79σ at 1.06e-3″), and the loop tracks that prediction
         // (tests/pvs_prediction_limit.rs checks it within 0.7–1.25×, so
-        // this bound is 1.05 × 1.72 = 1.8). At 1e-3″ the two trials point
-        // at 1.42 and 1.63e-3″. From 1e-2″ up the claim holds.
-        let bound = if total < 5.8e-3 { 1.8 * total } else { total };
+        // this bound is 1.05 × 1.79 ≈ 1.9). From 1e-2″ up the claim holds.
+        let bound = if total < 8.2e-3 { 1.9 * total } else { total };
         assert!(max <= bound, "RMS pointing {max}″ above {bound}″ at total sensing error {total}″: {l}");
     }
     assert!(std::fs::read_to_string(out.join("summary.svg")).unwrap().contains("pointing = sensing"));

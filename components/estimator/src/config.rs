@@ -16,13 +16,21 @@ pub struct MekfConfig {
     pub rate_noise_rad_s_per_rts: f64,
     /// Random-walk density of the torque state itself, N·m/√s. Default 1e-11.
     pub torque_noise_nm_per_rts: f64,
-    /// Random-walk density of the torque rate, (N·m/s)/√s. Default 3e-12,
-    /// i.e. q = 9e-24 (N·m)²/s³. The disturbance spectrum alone gives the
+    /// Random-walk density of the torque rate, (N·m/s)/√s. Default 5e-12,
+    /// i.e. q = 2.5e-23 (N·m)²/s³. The disturbance spectrum alone gives the
     /// order of magnitude (≈0.2 µN·m at 2 f_orb has τ̈ ≈ 1e-12 N·m/s², so
     /// q ≈ 1e-24), but with the 2 cm CG offset at ISS altitude, where drag
     /// moves the torque faster, q = 1e-24 left the filter overconfident
-    /// (NEES 49 for 15 states) while 9e-24 is consistent (NEES 15.8);
-    /// PHYSICS.md, "Estimator: MEKF".
+    /// (NEES 49 for 15 states) and 9e-24 (3e-12) was consistent there
+    /// (NEES 15.8). Over the campaign dispersion (altitude 400–600 km,
+    /// e ≤ 0.03: near perigee the drag torque grows tenfold within a
+    /// run), 3e-12 was overconfident — pointing-vs-sensing seed 2021, every
+    /// fourth trial: mean NEES 23.8, 5e-12 20.0, 1e-11 18.0 — and let the
+    /// filter explain a growing torque as an effectiveness error (seed 1
+    /// trial 33: 0.0147″ at 3e-12, 0.0090″ at 1e-11). 1e-11 costs the
+    /// nominal scenarios more than 5 % (paper-demo 0.314″ → 0.332″,
+    /// fine-guidance-85mm 0.0207″ → 0.0234″ after 60 s); 5e-12 keeps them
+    /// (0.316″, 0.0210″). PHYSICS.md, "Estimator: MEKF".
     pub torque_rate_noise_nm_s_per_rts: f64,
     /// Initial 1σ of the gyro bias, °/h (default 0.2: twice the 0.1 °/h spec).
     pub initial_bias_sigma_deg_h: f64,
@@ -150,7 +158,7 @@ impl Default for MekfConfig {
         Self {
             rate_noise_rad_s_per_rts: 1e-9,
             torque_noise_nm_per_rts: 1e-11,
-            torque_rate_noise_nm_s_per_rts: 3e-12,
+            torque_rate_noise_nm_s_per_rts: 5e-12,
             initial_bias_sigma_deg_h: 0.2,
             initial_torque_sigma_nm: 1e-6,
             initial_torque_rate_sigma_nm_s: 1e-9,

@@ -88,7 +88,7 @@ pub const KEYS: &[KeyDoc] = &[
     opt("actuator.wheels.coulomb_nm", "N·m", "Coulomb bearing friction τ_c (absent: 2e-5)", "2e-5"),
     opt("actuator.wheels.coulomb_smoothing_rad_s", "rad/s", "speed of the Coulomb smoothing τ_c·tanh(Ω/Ω_s) (absent: 1)", "1.0"),
     opt("actuator.wheels.torque_lsb_nm", "N·m", "torque-command quantum, 0 none (absent: 2.441e-7, 16 bits over ±8 mN·m)", "2.441e-7"),
-    opt("actuator.wheels.torque_noise_nm_rt_hz", "N·m/√Hz", "white motor-torque noise density, 0 none (absent: 1e-6)", "1e-6"),
+    opt("actuator.wheels.torque_noise_nm_rt_hz", "N·m/√Hz", "white motor-torque noise density, 0 none (absent: 1e-8, an assumption: current-loop noise)", "1e-8"),
     opt("actuator.wheels.static_imbalance_kg_m", "kg·m", "static imbalance U_s: force U_s·Ω² rotating with the wheel (absent: 5e-7, ISO 1940 G2.5)", "5e-7"),
     opt("actuator.wheels.dynamic_imbalance_kg_m2", "kg·m²", "dynamic imbalance U_d: torque U_d·Ω² rotating with the wheel (absent: 5e-9)", "5e-9"),
     opt("actuator.wheels.positions_m", "m", "wheel centres relative to the centre of mass, body frame, one per wheel (absent: 5 cm along each spin axis from 8 cm behind the centre of mass)", "[[-0.05, 0.0, 0.0], [-0.08, 0.05, 0.0], [-0.11, 0.0, 0.0], [-0.08, -0.05, 0.0]]"),

@@ -22,8 +22,11 @@ use std::sync::Arc;
 const EXIT_CODES: &str = "\
 Exit codes:
   0    success
-  1    the run failed: a node died or hung, a numeric fault, a replay that differs
-  2    usage or configuration error: bad option, bad scenario or --set, missing or malformed file
+  1    the run failed: a node died or hung, a numeric fault, a replay that differs,
+       an output that could not be written while running (a full disk)
+  2    usage or configuration error, found before anything runs: bad option, bad
+       scenario or --set, missing, malformed or truncated file, an output path
+       that cannot be written
   130  stopped by SIGINT (a second SIGINT exits at once, still removing shared memory)
   143  stopped by SIGTERM";
 
@@ -314,7 +317,7 @@ struct CampaignArgs {
     /// Trials per level (default: the file's trials_per_level)
     #[arg(long)]
     trials: Option<u64>,
-    /// Trials run at once (default: the machine's CPUs)
+    /// Trials run at once (default: the machine's CPUs; at most 64 × the CPUs, never more than the trials to run)
     #[arg(long)]
     jobs: Option<usize>,
     /// Run only the trials with index mod n = i, e.g. `--shard 0/4`

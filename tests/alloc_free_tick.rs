@@ -208,7 +208,7 @@ fn a_record_written_to_the_log_does_not_allocate() {
         let n = allocations(|| log.write_tick(r).unwrap());
         assert_eq!(n, 0, "writing tick {} allocated {n} times", r.sample.tick);
     }
-    log.finish().unwrap();
+    log.finish(finepoint_runtime::record::LogEnd::Completed).unwrap();
     // The frames are the log format's: they read back as the ticks written.
     let back = read_log(&path).unwrap();
     assert_eq!(back.ticks.len(), run.records.len());

@@ -8,7 +8,7 @@
 //! "at_arrival", naming the key and the fix.
 
 use finepoint_runtime::commands::run::{execute, execute_with, Transport};
-use finepoint_runtime::record::{read_log, replay, LogHeader, LogWriter};
+use finepoint_runtime::record::{read_log, replay, LogEnd, LogHeader, LogWriter};
 use finepoint_runtime::scenario::{load_scenario, ApplyCommand, Scenario};
 use finepoint_runtime::scheduler::{Mode, TickRecord};
 use std::path::Path;
@@ -36,7 +36,7 @@ fn record_and_replay(scn: &Scenario, mode: Mode) -> Vec<TickRecord> {
         w.write_tick(t).map_err(|e| finepoint_runtime::scheduler::RunError::Record(e.to_string()))
     })
     .unwrap();
-    w.finish().unwrap();
+    w.finish(LogEnd::Completed).unwrap();
     let log = read_log(&path).unwrap();
     let report = replay(&log, &Transport::Inproc, true).unwrap();
     assert_eq!(report.difference, None, "{}: replay differs", scn.name);

@@ -6,6 +6,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+mod log_bytes;
+use log_bytes::{command_payload_offset, refresh_crc};
 
 fn finepoint(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_finepoint")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap()
@@ -59,28 +61,6 @@ fn record_then_replay_is_identical_everywhere() {
     }
 }
 
-/// Byte offset of tick `k`'s command payload (header, then 4 records per tick).
-fn command_payload_offset(bytes: &[u8], k: usize) -> usize {
-    let header_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    let mut off = 16 + header_len + 4;
-    let mut index = 0;
-    loop {
-        let len = u32::from_le_bytes(bytes[off + 9..off + 13].try_into().unwrap()) as usize;
-        if index == 4 * k + 2 {
-            return off + 13;
-        }
-        off += 13 + len + 4;
-        index += 1;
-    }
-}
-
-fn refresh_crc(bytes: &mut [u8], payload_at: usize) {
-    let start = payload_at - 13;
-    let len = u32::from_le_bytes(bytes[start + 9..start + 13].try_into().unwrap()) as usize;
-    let crc = crc32fast::hash(&bytes[start..start + 13 + len]);
-    bytes[start + 13 + len..start + 17 + len].copy_from_slice(&crc.to_le_bytes());
-}
-
 #[test]
 fn a_changed_command_is_reported_at_its_tick() {
     let dir = tempfile::tempdir().unwrap();
@@ -128,8 +108,9 @@ fn damaged_logs_are_rejected_clearly() {
     let mut bad_version = good.clone();
     bad_version[8] = 9;
     case("version.fplog", &bad_version, &["version 9", "not supported"]);
-    // The last 100 bytes hold tick 9's applied record (49 bytes) and part of its command (record 38).
-    case("truncated.fplog", &good[..good.len() - 100], &["record 38", "byte offset", "truncated"]);
+    // The last 173 bytes hold the trailer (73 bytes), tick 9's applied
+    // record (49 bytes) and part of its command (record 38).
+    case("truncated.fplog", &good[..good.len() - 173], &["record 38", "byte offset", "truncated"]);
     case("empty.fplog", &[], &["not a finepoint log"]);
     // A truncated log still shows its readable prefix.
     let p = dir.path().join("truncated.fplog");

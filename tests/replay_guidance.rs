@@ -5,6 +5,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+mod log_bytes;
+use log_bytes::{command_payload_offset, refresh_crc};
 
 fn finepoint(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_finepoint")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap()
@@ -30,27 +32,6 @@ fn record(dir: &Path) -> PathBuf {
     ]);
     assert!(o.status.success(), "{}", text(&o));
     log
-}
-
-/// Byte offset of tick `k`'s command payload (header, then 4 records per tick).
-fn command_payload_offset(bytes: &[u8], k: usize) -> usize {
-    let header_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    let mut off = 16 + header_len + 4;
-    for index in 0.. {
-        let len = u32::from_le_bytes(bytes[off + 9..off + 13].try_into().unwrap()) as usize;
-        if index == 4 * k + 2 {
-            return off + 13;
-        }
-        off += 13 + len + 4;
-    }
-    unreachable!()
-}
-
-fn refresh_crc(bytes: &mut [u8], payload_at: usize) {
-    let start = payload_at - 13;
-    let len = u32::from_le_bytes(bytes[start + 9..start + 13].try_into().unwrap()) as usize;
-    let crc = crc32fast::hash(&bytes[start..start + 13 + len]);
-    bytes[start + 13 + len..start + 17 + len].copy_from_slice(&crc.to_le_bytes());
 }
 
 /// Flip the lowest mantissa bit of torque_b_nm[axis] of tick `k`; returns

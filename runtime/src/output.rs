@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 /// Why an output could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
-    /// The directory could not be created.
-    #[error("cannot create output directory {path}: {source}")]
+    /// The directory could not be created, or a file cannot be created in it.
+    #[error("cannot create output directory {path} or write into it: {source}")]
     CreateDir {
         /// The directory.
         path: PathBuf,
@@ -42,6 +42,16 @@ pub enum OutputError {
         /// What the plotting backend said.
         message: String,
     },
+}
+
+impl OutputError {
+    /// Whether the error was found before anything was written — the
+    /// output directory cannot be created or written into — so that a
+    /// command reports it as a usage error (exit 2) rather than as a
+    /// failure while running (exit 1): see README "Exit codes".
+    pub fn before_writing(&self) -> bool {
+        matches!(self, OutputError::CreateDir { .. })
+    }
 }
 
 /// A CSV file written row by row into a temporary file beside its final
@@ -88,11 +98,14 @@ impl CsvStream {
         let writer = self.writer.take().expect("a stream is open until finish() consumes it");
         let (path, tmp) = (self.path.clone(), self.tmp.clone());
         let err = |source| OutputError::Write { path: path.clone(), source };
-        let buffered = writer.into_inner().map_err(|e| err(e.into_error()))?;
-        let file = buffered.into_inner().map_err(|e| err(e.into_error()))?;
-        file.sync_all().map_err(err)?;
-        fs::rename(&tmp, &path).map_err(err)?;
-        Ok(path)
+        let done = (|| {
+            let buffered = writer.into_inner().map_err(|e| err(e.into_error()))?;
+            let file = buffered.into_inner().map_err(|e| err(e.into_error()))?;
+            file.sync_all().map_err(err)?;
+            fs::rename(&tmp, &path).map_err(err)
+        })();
+        // A file that could not be finished (a full disk) leaves no temporary behind.
+        done.inspect_err(|_| drop(fs::remove_file(&tmp))).map(|_| path)
     }
 }
 
@@ -103,10 +116,16 @@ pub struct OutputDir {
 }
 
 impl OutputDir {
-    /// Create (if needed) the directory `root`.
+    /// Create (if needed) the directory `root` and check that a file can
+    /// be created in it (a probe file, removed at once), so that an
+    /// unwritable output is found before a run, not after it.
     pub fn create(root: impl AsRef<Path>) -> Result<Self, OutputError> {
         let root = root.as_ref().to_path_buf();
-        fs::create_dir_all(&root).map_err(|source| OutputError::CreateDir { path: root.clone(), source })?;
+        let err = |source| OutputError::CreateDir { path: root.clone(), source };
+        fs::create_dir_all(&root).map_err(err)?;
+        let probe = root.join(format!(".finepoint-probe-{}", std::process::id()));
+        fs::File::create(&probe).map_err(err)?;
+        fs::remove_file(&probe).map_err(err)?;
         Ok(Self { root })
     }
 
@@ -120,10 +139,17 @@ impl OutputDir {
         let path = self.path(name);
         let tmp = self.path(&format!(".{name}.tmp"));
         let err = |source| OutputError::Write { path: path.clone(), source };
-        let mut f = fs::File::create(&tmp).map_err(err)?;
-        f.write_all(bytes).map_err(err)?;
-        f.sync_all().map_err(err)?;
-        fs::rename(&tmp, &path).map_err(err)?;
+        let done = (|| {
+            let mut f = fs::File::create(&tmp)?;
+            f.write_all(bytes)?;
+            f.sync_all()?;
+            fs::rename(&tmp, &path)
+        })();
+        // A file that could not be written (a full disk) leaves no temporary behind.
+        done.map_err(|e| {
+            let _ = fs::remove_file(&tmp);
+            err(e)
+        })?;
         Ok(path)
     }
 

@@ -1,111 +1,18 @@
 //! `finepoint campaign merge DIR… --out DIR`: combine shard outputs into
 //! exactly the unsharded result — the trial lines verbatim, sorted by index,
 //! and every statistic recomputed from them. Refuses shards of different
-//! campaigns, missing or duplicated shards, and incomplete shards.
+//! campaigns, missing or duplicated shards, incomplete shards, and any
+//! trial line that is not what the campaign draws for its index or a
+//! trials.jsonl that is not the one its campaign.json was sealed with
+//! (see [`super::verify`]).
 
+pub use super::merge_error::MergeError;
 use super::report::{write_outputs, Manifest, Work};
 use super::summary::CampaignSummary;
+use super::verify::{check_line, check_seal, shard_plan};
 use super::CampaignError;
 use crate::output::OutputDir;
 use std::path::{Path, PathBuf};
-
-/// Why shards could not be merged.
-#[derive(Debug, thiserror::Error)]
-pub enum MergeError {
-    /// No directories given.
-    #[error("nothing to merge: give the shard directories (OUT/shard-*)")]
-    Empty,
-    /// A shard's file could not be read.
-    #[error("cannot read {path}: {source}")]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// The OS error.
-        source: std::io::Error,
-    },
-    /// campaign.json is not a manifest.
-    #[error("{path}: not a campaign manifest: {message}")]
-    Manifest {
-        /// The file.
-        path: PathBuf,
-        /// The parser's message.
-        message: String,
-    },
-    /// An output that is not a shard.
-    #[error("{dir} is not a shard (its campaign.json has no `shard`): merge only `--shard i/n` outputs")]
-    NotAShard {
-        /// The directory.
-        dir: PathBuf,
-    },
-    /// Shards of different kinds of campaign.
-    #[error("{a} is a shard of a {ka} campaign but {b} of a {kb} campaign: merge shards of one campaign")]
-    DifferentKinds {
-        /// One directory.
-        a: PathBuf,
-        /// Its kind.
-        ka: &'static str,
-        /// The other.
-        b: PathBuf,
-        /// Its kind.
-        kb: &'static str,
-    },
-    /// Shards of different campaigns.
-    #[error("{a} and {b} are shards of different campaigns (digest {da:.12}… vs {db:.12}…): merge shards of one campaign run with the same file and --trials")]
-    DifferentCampaigns {
-        /// One directory.
-        a: PathBuf,
-        /// The other.
-        b: PathBuf,
-        /// The first's digest.
-        da: String,
-        /// The second's digest.
-        db: String,
-    },
-    /// Shards split the campaign differently.
-    #[error("{a} is shard {ia}/{na} but {b} is shard {ib}/{nb}: all shards must use the same n")]
-    DifferentCounts {
-        /// One directory.
-        a: PathBuf,
-        /// Its index.
-        ia: u64,
-        /// Its count.
-        na: u64,
-        /// The other.
-        b: PathBuf,
-        /// Its index.
-        ib: u64,
-        /// Its count.
-        nb: u64,
-    },
-    /// A shard was given twice.
-    #[error("shard {i}/{n} is given twice: {a} and {b}")]
-    Duplicate {
-        /// Index.
-        i: u64,
-        /// Count.
-        n: u64,
-        /// One directory.
-        a: PathBuf,
-        /// The other.
-        b: PathBuf,
-    },
-    /// Shards are missing.
-    #[error("shards {missing:?} of {n} are missing: run them (`--shard i/{n}`) and merge all {n}")]
-    Missing {
-        /// The missing indices.
-        missing: Vec<u64>,
-        /// Count.
-        n: u64,
-    },
-    /// A shard does not hold the trials it should.
-    #[error("{dir}: {message} (an interrupted or altered shard: rerun it)")]
-    Incomplete {
-        /// The directory.
-        dir: PathBuf,
-        /// What is wrong.
-        message: String,
-    },
-}
 
 fn read(path: &Path) -> Result<String, MergeError> {
     std::fs::read_to_string(path).map_err(|source| MergeError::Read { path: path.to_path_buf(), source })
@@ -120,12 +27,6 @@ pub struct Shards {
     pub lines: Vec<String>,
     /// The shard directories, in the order given.
     pub dirs: Vec<PathBuf>,
-}
-
-/// The index of a trial line (every kind's line has one).
-#[derive(serde::Deserialize)]
-struct Indexed {
-    index: u64,
 }
 
 /// Merge closed-loop shard directories into `out`; returns the merged summary.
@@ -185,31 +86,28 @@ pub fn collect_shards(dirs: &[PathBuf]) -> Result<Shards, CampaignError> {
     let manifest0 = shards[0].1.clone();
     let mut lines: Vec<(u64, String)> = Vec::new();
     let mut work = Work::default();
+    let mut plan: Option<(Option<super::PlanSource>, super::Plan)> = None;
     for (dir, m, [i, n]) in &shards {
-        let path = dir.join("trials.jsonl");
-        let text = read(&path)?;
-        let shard_lines: Vec<String> = text.lines().map(str::to_string).collect();
-        let parsed = shard_lines
-            .iter()
-            .enumerate()
-            .map(|(k, l)| {
-                serde_json::from_str::<Indexed>(l).map_err(|e| CampaignError::TrialLine {
-                    path: path.clone(),
-                    line: k + 1,
-                    message: e.to_string(),
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        if plan.as_ref().is_none_or(|(source, _)| *source != m.plan) {
+            plan = Some((m.plan.clone(), shard_plan(dir, m)?));
+        }
+        let (_, plan) = plan.as_ref().expect("set above");
+        if plan.trials() != m.trials {
+            let message = format!("`trials` = {}, but its plan has {} trials (edited)", m.trials, plan.trials());
+            return Err(MergeError::Manifest { path: dir.join("campaign.json"), message }.into());
+        }
+        let text = read(&dir.join("trials.jsonl"))?;
+        let mut indices = Vec::new();
+        for (k, l) in text.lines().enumerate() {
+            indices.push(check_line(dir, plan, [*i, *n], k + 1, l)?);
+        }
         let expected = (0..m.trials).filter(|k| k % n == *i).count();
-        if parsed.len() != expected {
-            let message = format!("holds {} trials, shard {i}/{n} has {expected}", parsed.len());
+        if indices.len() != expected {
+            let message = format!("holds {} trials, shard {i}/{n} has {expected}", indices.len());
             return Err(MergeError::Incomplete { dir: dir.clone(), message }.into());
         }
-        if let Some(bad) = parsed.iter().find(|t| t.index % n != *i) {
-            let message = format!("trial {} does not belong to shard {i}/{n}", bad.index);
-            return Err(MergeError::Incomplete { dir: dir.clone(), message }.into());
-        }
-        lines.extend(parsed.iter().map(|t| t.index).zip(shard_lines));
+        check_seal(dir, m, text.as_bytes())?;
+        lines.extend(indices.into_iter().zip(text.lines().map(str::to_string)));
         work.trials += m.work.trials;
         work.ticks += m.work.ticks;
         work.wall_s += m.work.wall_s;

@@ -30,12 +30,14 @@ mod draw;
 mod figure;
 mod kind;
 mod merge;
+mod merge_error;
 mod plan;
 mod pool;
 mod report;
 pub(crate) use report::parse_json_lines;
 mod summary;
 mod trial;
+mod verify;
 
 pub use config::{
     CampaignFile, FlightMismatchConfig, Geometric, InitialDispersionConfig, Kind, LinkedKey, OrbitDispersionConfig,
@@ -47,7 +49,7 @@ pub use draw::{draw_trial, draw_world, epoch_string, Dispersed, WorldDraw};
 pub use merge::{collect_shards, merge, MergeError, Shards};
 pub use plan::{Level, LevelInfo, Plan};
 pub use pool::{run_pool, PoolRun, TrialOutcome};
-pub use report::{parse_lines, write_outputs, Manifest, SpectrumManifest, Work};
+pub use report::{parse_lines, sha256_hex, write_outputs, write_trials, Manifest, PlanSource, SpectrumManifest, Work};
 pub use summary::{summarise, CampaignSummary, CsvRow, LevelSummary, LineMetrics, Stats, SweepPoint, Throughput, TrialLine};
 pub use trial::{TrialMetrics, TrialRecord};
 
@@ -117,10 +119,11 @@ pub enum CampaignError {
 
 impl CampaignError {
     /// The process exit code: 2 for a bad campaign, file or option (usage or
-    /// configuration), 1 for an output that could not be written.
+    /// configuration) and an output directory that cannot be written (found
+    /// before the run), 1 for an output that could not be written after it.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CampaignError::Output(_) => crate::commands::EXIT_FAILURE,
+            CampaignError::Output(e) if !e.before_writing() => crate::commands::EXIT_FAILURE,
             _ => crate::commands::EXIT_USAGE,
         }
     }

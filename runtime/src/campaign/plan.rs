@@ -4,6 +4,7 @@
 
 use super::config::{CampaignFile, Kind};
 use super::dotted::set_dotted;
+use super::report::{sha256_hex, PlanSource};
 use super::CampaignError;
 use crate::scenario::{load_scenario_with, resolve_table, Override, Scenario};
 use finepoint_plant::constants::ARCSEC_RAD;
@@ -11,7 +12,6 @@ use finepoint_plant::orbit::OrbitDispersion;
 use finepoint_plant::spacecraft::InertiaDispersion;
 use finepoint_sensors::telescope::{Telescope, TelescopeNoise};
 use serde::{Deserialize, Serialize};
-use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
 /// What a level is, as reported (and stored in every shard's manifest).
@@ -233,7 +233,7 @@ impl Plan {
         let inertia =
             file.spacecraft.as_ref().map(|s| s.dispersion(file.kind)).transpose().map_err(|e| invalid(e.under("spacecraft")))?;
         let identity = serde_json::to_string(&(&file, &base, trials_per_level)).expect("campaign types serialise");
-        let digest = Sha256::digest(identity.as_bytes()).iter().map(|b| format!("{b:02x}")).collect();
+        let digest = sha256_hex(identity.as_bytes());
         Ok(Self { path: path.to_path_buf(), file, base, levels, trials_per_level, orbit, inertia, digest })
     }
 
@@ -250,5 +250,30 @@ impl Plan {
     /// Measured window start, s.
     pub fn warmup_s(&self) -> f64 {
         self.file.warmup_s
+    }
+
+    /// What campaign.json carries of this plan ([`PlanSource`]).
+    pub fn source(&self) -> Result<PlanSource, CampaignError> {
+        let ser = |what: &str, r: Result<String, toml::ser::Error>| {
+            r.map_err(|e| CampaignError::Usage(format!("cannot write the {what} into campaign.json as TOML: {e}")))
+        };
+        Ok(PlanSource {
+            campaign_toml: ser("campaign file", toml::to_string(&self.file))?,
+            scenario_toml: ser("base scenario", toml::to_string(&self.base))?,
+            trials_per_level: self.trials_per_level,
+        })
+    }
+
+    /// The plan `source` describes (`path` names it in errors); its digest
+    /// is recomputed, so a caller compares it with the one it was given.
+    pub fn from_source(source: &PlanSource, path: &Path) -> Result<Self, CampaignError> {
+        let parse = |what: &str, e: toml::de::Error| CampaignError::Parse {
+            path: path.to_path_buf(),
+            message: format!("the {what} it carries: {}", e.message()),
+        };
+        let file: CampaignFile = toml::from_str(&source.campaign_toml).map_err(|e| parse("campaign file", e))?;
+        let base: Scenario = toml::from_str(&source.scenario_toml).map_err(|e| parse("base scenario", e))?;
+        let value: toml::Value = toml::from_str(&source.scenario_toml).map_err(|e| parse("base scenario", e))?;
+        Self::build(path, file, base, value, Some(source.trials_per_level))
     }
 }

@@ -34,7 +34,7 @@ pub struct PoolRun {
     pub interrupted: bool,
 }
 
-/// Run `trial` for every index on `jobs` threads; `name` labels progress,
+/// Run `trial` for every index on `jobs` threads (at most one per index); `name` labels progress,
 /// `unit` names what [`TrialOutcome::ticks`] counts ("ticks", "torque samples").
 pub fn run_pool(
     name: &str,
@@ -44,6 +44,8 @@ pub fn run_pool(
     stop: Option<&AtomicBool>,
     trial: &(dyn Fn(u64) -> TrialOutcome + Sync),
 ) -> Result<PoolRun, String> {
+    // No thread without a trial to run.
+    let jobs = jobs.min(indices.len()).max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()

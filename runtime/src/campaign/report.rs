@@ -6,7 +6,7 @@ use super::config::Kind;
 use super::plan::LevelInfo;
 use super::summary::{summarise, CampaignSummary, Throughput, TrialLine};
 use super::CampaignError;
-use crate::output::OutputDir;
+use crate::output::{OutputDir, OutputError};
 use serde::{Deserialize, Serialize};
 
 /// What a shard ran, for throughput (summed by merge).
@@ -67,21 +67,57 @@ pub struct Manifest {
     /// finished (the outputs hold just those; a merge refuses the shard).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub interrupted_after: Option<u64>,
+    /// What the campaign's trials are drawn from, so that merge can redraw
+    /// every trial and check its line (absent in manifests before issue 25).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plan: Option<PlanSource>,
+    /// SHA-256 of the trials.jsonl written beside it (campaign.json is
+    /// written after it, last): merge refuses a trials.jsonl that differs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trials_sha256: Option<String>,
+}
+
+/// A plan as campaign.json carries it: the parsed campaign file and the
+/// resolved base scenario, as TOML (which round-trips every number
+/// exactly), and the trials per level. [`super::Plan::from_source`]
+/// rebuilds the plan, digest included.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanSource {
+    /// The campaign file, parsed and re-serialised.
+    pub campaign_toml: String,
+    /// The base scenario with every `--set` applied, resolved.
+    pub scenario_toml: String,
+    /// Trials per level (the file's, or `--trials`).
+    pub trials_per_level: u64,
+}
+
+/// Lowercase hex SHA-256 of `bytes`.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::{Digest, Sha256};
+    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Write `lines` as trials.jsonl (one per line) and return the manifest
+/// that goes beside it, sealed with the file's SHA-256; write that
+/// manifest last ([`OutputDir::write_json`] of "campaign.json").
+pub fn write_trials(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> Result<Manifest, OutputError> {
+    let mut jsonl = lines.join("\n");
+    if !jsonl.is_empty() {
+        jsonl.push('\n');
+    }
+    out.write_bytes("trials.jsonl", jsonl.as_bytes())?;
+    Ok(Manifest { trials_sha256: Some(sha256_hex(jsonl.as_bytes())), ..manifest.clone() })
 }
 
 /// Write every output of `lines` (sorted by index) into `out`; returns the summary.
 pub fn write_outputs(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> Result<CampaignSummary, CampaignError> {
     let parsed = parse_lines(lines, &out.path("trials.jsonl"))?;
     let summary = summarise(&manifest.campaign, &manifest.levels, &parsed, manifest.work.throughput());
-    let mut jsonl = lines.join("\n");
-    if !jsonl.is_empty() {
-        jsonl.push('\n');
-    }
-    out.write_bytes("trials.jsonl", jsonl.as_bytes())?;
+    let sealed = write_trials(out, manifest, lines)?;
     out.write_json("summary.json", &summary)?;
     out.write_csv("summary.csv", &summary.csv_rows())?;
     super::figure::write_summary_svg(&summary, &manifest.levels, out)?;
-    out.write_json("campaign.json", manifest)?;
+    out.write_json("campaign.json", &sealed)?;
     Ok(summary)
 }
 

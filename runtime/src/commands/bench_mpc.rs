@@ -309,6 +309,8 @@ fn print_table(r: &BenchMpcReport) {
 
 /// Measure, print (table or JSON) and write the outputs.
 pub fn run(req: &BenchMpcRequest) -> Result<(), CommandError> {
+    // An unwritable --out is refused before the measurement, not after it.
+    req.out.as_ref().map(crate::output::OutputDir::create).transpose()?;
     let report = measure(req)?;
     if req.json {
         println!("{}", serde_json::to_string_pretty(&report).expect("the report serialises"));

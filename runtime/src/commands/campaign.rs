@@ -5,19 +5,18 @@
 //! and write the campaign outputs; merge shard outputs of either kind into
 //! the unsharded result.
 
-use super::run::{execute_direct_partial, execute_partial, RunFiles, Transport};
+mod trial;
+
+use super::run::Transport;
 use super::CommandError;
-use crate::campaign::{
-    collect_shards, draw_trial, run_pool, write_outputs, CampaignSummary, Kind, Manifest, Plan, TrialMetrics, TrialOutcome,
-    TrialRecord, Work,
-};
+use crate::campaign::{collect_shards, run_pool, write_outputs, CampaignSummary, Kind, Manifest, Plan, TrialOutcome, Work};
 use crate::disturbance_campaign::merge_spectrum;
 use crate::output::OutputDir;
-use crate::run_report::TickMetrics;
-use crate::scheduler::{Mode, RunError, TickRecord};
+use crate::scheduler::RunError;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use trial::{run_trial, TrialRun};
 
 /// How a trial's estimator and controller are connected.
 #[derive(Debug, Clone)]
@@ -65,93 +64,6 @@ pub fn parse_shard(text: &str) -> Result<(u64, u64), String> {
     Ok((i, n))
 }
 
-fn transport_name(t: &TrialTransport) -> &'static str {
-    match t {
-        TrialTransport::Direct => "direct",
-        TrialTransport::Nodes(t) => t.name(),
-    }
-}
-
-/// What one trial's run produced.
-struct TrialRun {
-    /// Its line of trials.jsonl.
-    rec: TrialRecord,
-    /// Ticks it ran.
-    ticks: u64,
-    /// Files written into the trial's own directory (`--trial K`).
-    written: Vec<PathBuf>,
-    /// Whether SIGINT/SIGTERM stopped it (it is then no result).
-    interrupted: bool,
-}
-
-/// Run trial `index`; with `files_in` also write its full run outputs
-/// there as it runs (and its log at `record`).
-fn run_trial(
-    plan: &Plan,
-    index: u64,
-    transport: &TrialTransport,
-    stop: Option<&AtomicBool>,
-    files_in: Option<&Path>,
-    record: Option<&Path>,
-) -> TrialRun {
-    let level = plan.level_of(index);
-    let mut rec = TrialRecord::pending(index, level, &plan.levels[level].info);
-    let failed = |mut rec: TrialRecord, reason: String| {
-        rec.reason = Some(reason);
-        TrialRun { rec, ticks: 0, written: vec![], interrupted: false }
-    };
-    let level_scn = match &plan.levels[level].scenario {
-        Ok(s) => s,
-        Err(reason) => return failed(rec, reason.clone()),
-    };
-    let (scn, dispersed) = draw_trial(plan, level_scn, index);
-    rec.seed = scn.seed;
-    rec.dispersed = Some(dispersed);
-    if let Err(e) = scn.validate() {
-        return failed(rec, format!("invalid dispersion: {e}"));
-    }
-    let mut files = match files_in {
-        None => None,
-        Some(dir) => {
-            let made = OutputDir::create(dir)
-                .map_err(CommandError::from)
-                .and_then(|d| RunFiles::create(d, record, &scn, transport_name(transport), Mode::Lockstep));
-            match made {
-                Ok(f) => Some(f),
-                Err(e) => return failed(rec, e.to_string()),
-            }
-        }
-    };
-    let mut on_tick = |t: &TickRecord, m: &TickMetrics| files.as_mut().map_or(Ok(()), |f| f.push(t, m));
-    let warmup_s = plan.warmup_s();
-    let run = match transport {
-        TrialTransport::Direct => execute_direct_partial(&scn, stop, warmup_s, &mut on_tick),
-        TrialTransport::Nodes(t) => execute_partial(&scn, t, Mode::Lockstep, stop, warmup_s, &mut on_tick),
-    };
-    let (o, failure) = match run {
-        Err(e) => return failed(rec, format!("run failed: {e}")),
-        Ok(r) => r,
-    };
-    let mut written = vec![];
-    if let Some(f) = files {
-        match f.finish(&o) {
-            Ok(w) => written = w,
-            Err(e) => eprintln!("trial {index}: cannot write its run outputs: {e}"),
-        }
-    }
-    if let Some(e) = failure {
-        let interrupted = matches!(e, RunError::Interrupted { .. });
-        rec.reason = Some(format!("run failed: {e}"));
-        return TrialRun { rec, ticks: o.stats.ticks, written, interrupted };
-    }
-    let m = TrialMetrics::from_stats(&o.stats);
-    rec.reason = m.failure(scn.telescope.fov_half_angle_deg);
-    if rec.reason.is_none() {
-        rec.status = "ok".into();
-    }
-    TrialRun { ticks: m.ticks, rec: TrialRecord { metrics: Some(m), ..rec }, written, interrupted: false }
-}
-
 fn print_summary(s: &CampaignSummary, work: &Work) {
     let t = work.throughput();
     println!(
@@ -177,6 +89,26 @@ fn print_summary(s: &CampaignSummary, work: &Work) {
     }
 }
 
+/// The most `--jobs` a campaign takes per CPU: more only adds threads
+/// that wait (each trial is a closed loop that keeps a core busy) and
+/// slows the stop on SIGINT/SIGTERM.
+pub const MAX_JOBS_PER_CPU: usize = 64;
+
+/// The trials run at once: `--jobs` (default: the machine's CPUs), refused
+/// at 0 or above [`MAX_JOBS_PER_CPU`] × CPUs, and capped at the `to_run`
+/// trials (no thread without a trial).
+pub fn campaign_jobs(requested: Option<usize>, to_run: u64) -> Result<usize, CommandError> {
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let bound = MAX_JOBS_PER_CPU * cpus;
+    let jobs = requested.unwrap_or(cpus);
+    if jobs == 0 || jobs > bound {
+        return Err(CommandError::Usage(format!(
+            "`--jobs` = {jobs} is not allowed: 1 to {bound} ({MAX_JOBS_PER_CPU} × the {cpus} CPUs here); the default is one per CPU"
+        )));
+    }
+    Ok(jobs.min(usize::try_from(to_run).unwrap_or(usize::MAX)).max(1))
+}
+
 /// Run the campaign (or its shard, or one trial); `Ok(false)` when a trial failed.
 pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
     let plan = Plan::load_with(&r.file, r.trials, &r.overrides)?;
@@ -184,10 +116,12 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
     let total = plan.trials();
     let root = r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("campaign-{}", plan.file.name)));
     let out = OutputDir::create(&root)?;
-    let jobs = r.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    if jobs == 0 {
-        return Err(CommandError::Usage("`--jobs` must be at least 1".into()));
-    }
+    let to_run = match (r.trial, r.shard) {
+        (Some(_), _) => 1,
+        (None, Some((i, n))) => (total - i.min(total)).div_ceil(n),
+        (None, None) => total,
+    };
+    let jobs = campaign_jobs(r.jobs, to_run)?;
     if plan.file.kind == Kind::Spectrum {
         let ask = super::disturbances::SpectrumAsk { jobs, shard: r.shard, trial: r.trial, record: r.record.is_some() };
         return super::disturbances::run_spectrum_campaign(&plan, &root, &out, &ask, stop);
@@ -252,6 +186,8 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
         levels: plan.levels.iter().map(|l| l.info.clone()).collect(),
         work,
         interrupted_after: interrupted.then_some(results.len() as u64),
+        plan: Some(plan.source()?),
+        trials_sha256: None,
     };
     let summary = write_outputs(&out, &manifest, &results)?;
     print_summary(&summary, &work);

@@ -50,9 +50,11 @@ pub enum CommandError {
 
 /// Exit code: success.
 pub const EXIT_OK: u8 = 0;
-/// Exit code: a run that failed (a peer died or hung, a numeric fault, a replay that differs).
+/// Exit code: a run that failed (a peer died or hung, a numeric fault, a
+/// replay that differs, an output that could not be written while running).
 pub const EXIT_FAILURE: u8 = 1;
-/// Exit code: a usage or configuration error (bad option, scenario or file).
+/// Exit code: a usage or configuration error (bad option, scenario or
+/// file; an output path that cannot be written, found before the run).
 pub const EXIT_USAGE: u8 = 2;
 /// Exit code after SIGINT (128 + 2).
 pub const EXIT_SIGINT: u8 = 130;
@@ -77,6 +79,7 @@ impl CommandError {
             CommandError::Config(_) | CommandError::Usage(_) | CommandError::Scenario(_) | CommandError::Log(_) => EXIT_USAGE,
             CommandError::Replay(crate::record::ReplayError::Scenario(_)) => EXIT_USAGE,
             CommandError::Replay(crate::record::ReplayError::Run(e)) | CommandError::Run(e) => run_exit_code(e),
+            CommandError::Output(e) if e.before_writing() => EXIT_USAGE,
             CommandError::Output(_) | CommandError::Sweep(_) => EXIT_FAILURE,
             CommandError::Campaign(e) => e.exit_code(),
             CommandError::Interrupted(_) => EXIT_SIGINT,

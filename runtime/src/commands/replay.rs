@@ -3,7 +3,7 @@
 use super::run::Transport;
 use super::CommandError;
 use crate::output::OutputDir;
-use crate::record::{export_csv, read_log, read_log_prefix, replay_with_stop, Channel, DiffSummary, Extreme};
+use crate::record::{export_csv, read_log, read_log_prefix, replay_with_stop, Channel, DiffSummary, Extreme, LogEnd};
 use crate::run_report::digest_log;
 use std::path::{Path, PathBuf};
 
@@ -25,7 +25,11 @@ pub fn run_replay(
     }
     match report.difference {
         None => {
-            println!("identical: {} ticks, {} records", report.ticks, report.records);
+            let end = match log.end {
+                Some(e @ (LogEnd::Failed | LogEnd::Interrupted)) => format!(" (the recorded run {} after them)", e.name()),
+                _ => String::new(),
+            };
+            println!("identical: {} ticks, {} records{end}", report.ticks, report.records);
             Ok(true)
         }
         Some(d) => {
@@ -68,6 +72,8 @@ pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
 /// recorded scenario as TOML); optionally export CSV.
 pub fn run_log(path: &Path, csv: Option<&PathBuf>, scenario: bool) -> Result<(), CommandError> {
     let (log, damage) = read_log_prefix(path)?;
+    // An unwritable --csv is refused before anything is printed or exported.
+    let out = csv.map(OutputDir::create).transpose()?;
     let h = &log.header;
     if scenario {
         // As recorded: the resolved scenario the run used, `--set` overrides listed in `overrides`.
@@ -89,8 +95,9 @@ pub fn run_log(path: &Path, csv: Option<&PathBuf>, scenario: bool) -> Result<(),
     let missed = log.ticks.iter().filter(|t| t.applied.flags & crate::record::Applied::COMMAND_MISSED != 0).count();
     println!("  deadline misses    {missed}");
     println!("  digest             {}", digest_log(&log));
-    if let Some(dir) = csv {
-        let out = OutputDir::create(dir)?;
+    let end = log.end.map_or("no trailer (see below)", LogEnd::name);
+    println!("  run ended          {end}");
+    if let Some(out) = out {
         for p in export_csv(&log, &out)? {
             eprintln!("wrote {}", p.display());
         }

@@ -5,7 +5,7 @@ mod text;
 use super::CommandError;
 use crate::output::OutputDir;
 use crate::plot::RefLine;
-use crate::record::{LogHeader, LogWriter};
+use crate::record::{LogEnd, LogHeader, LogWriter};
 use crate::run_report::{
     controller_law, sensors_summary, FlightModelSummary, InertiaSummary, Latency, LosTrace, MissesWriter, Processes, RunStats,
     RunSummary, TickMetrics, TrajectoryWriter,
@@ -338,25 +338,32 @@ impl RunFiles {
             "{}: LOS error, {} ticks — RMS {:.3}″, after {} s {:.3}″",
             scn.name, o.summary.ticks, o.summary.rms_los_arcsec, p.settled_after_s, p.rms_los_arcsec
         );
-        let mut written = vec![
-            csv,
-            trace.plot(&title, &self.out)?,
-            los_plot(&los, o, &self.out)?,
-            latency.write_hgrm(&self.out, scn.clock.duration_s)?,
-            latency.write_svg(&self.out, &format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode))?,
-            self.out.write_json("summary.json", &o.summary)?,
-        ];
+        // The data first (the streams, the log, summary.json), the plots
+        // after: a plot that cannot be written loses no data file.
+        let mut written = vec![csv];
         if let Some(m) = self.misses {
             written.push(m.finish()?);
         }
+        if let Some(w) = self.log {
+            let records = w.records();
+            // Written while running: an I/O failure here is the run's (exit 1).
+            let end = match o.summary.status.as_str() {
+                "interrupted" => LogEnd::Interrupted,
+                "failed" => LogEnd::Failed,
+                _ => LogEnd::Completed,
+            };
+            written.push(w.finish(end).map_err(|e| RunError::Record(format!("cannot finish the record log: {e}")))?);
+            eprintln!("recorded {records} records");
+        }
+        written.push(self.out.write_json("summary.json", &o.summary)?);
+        written.push(trace.plot(&title, &self.out)?);
+        written.push(los_plot(&los, o, &self.out)?);
+        written.push(latency.write_hgrm(&self.out, scn.clock.duration_s)?);
+        let latency_title = format!("{}: latency ({}, {})", scn.name, o.summary.transport, o.summary.mode);
+        written.push(latency.write_svg(&self.out, &latency_title)?);
         if let Some(w) = wheels {
             let title = format!("{}: reaction-wheel speeds, {} ticks", scn.name, o.summary.ticks);
             written.push(w.plot(&title, scn.actuator.wheels.speed_limit_rpm, &self.out)?);
-        }
-        if let Some(w) = self.log {
-            let records = w.records();
-            written.push(w.finish().map_err(|e| CommandError::Usage(format!("cannot finish the record log: {e}")))?);
-            eprintln!("recorded {records} records");
         }
         Ok(written)
     }

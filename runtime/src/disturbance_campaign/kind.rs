@@ -182,7 +182,8 @@ fn metrics_of(t: &TrialResult) -> SpectrumMetrics {
 }
 
 impl SpectrumPlan<'_> {
-    /// The manifest of a run of this campaign (or of its shard `[i, n]`).
+    /// The manifest of a run of this campaign (or of its shard `[i, n]`),
+    /// without its [`Manifest::plan`] (the caller adds [`Plan::source`]).
     pub fn manifest_for(&self, shard: Option<[u64; 2]>, work: crate::campaign::Work, interrupted_after: Option<u64>) -> Manifest {
         Manifest {
             campaign: self.plan.file.name.clone(),
@@ -194,6 +195,8 @@ impl SpectrumPlan<'_> {
             levels: self.plan.levels.iter().map(|l| l.info.clone()).collect(),
             work,
             interrupted_after,
+            plan: None,
+            trials_sha256: None,
         }
     }
 }

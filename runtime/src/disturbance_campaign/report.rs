@@ -8,7 +8,7 @@
 use super::envelope::TrackedEnvelopes;
 use super::kind::SpectrumRecord;
 use super::summary::Summary;
-use crate::campaign::{CampaignError, Manifest};
+use crate::campaign::{write_trials, CampaignError, Manifest};
 use crate::output::{OutputDir, OutputError};
 use crate::plot::{decimate_log_max, LogLogChart, RefLine, Series, PALETTE};
 use serde::Serialize;
@@ -117,11 +117,8 @@ pub fn write_outputs(
 ) -> Result<(Summary, Vec<PathBuf>), CampaignError> {
     let records = parse_records(lines, &out.path("trials.jsonl"))?;
     let summary = Summary::of(manifest, &records, env);
-    let mut jsonl = lines.join("\n");
-    if !jsonl.is_empty() {
-        jsonl.push('\n');
-    }
-    let mut written = vec![out.write_bytes("trials.jsonl", jsonl.as_bytes())?];
+    let sealed = write_trials(out, manifest, lines)?;
+    let mut written = vec![out.path("trials.jsonl")];
     let rows: Vec<TrialRow> = records.iter().filter_map(trial_row).collect();
     written.push(out.write_csv("trials.csv", &rows)?);
     written.push(out.write_bytes("envelope.bin", &env.to_bytes())?);
@@ -130,7 +127,7 @@ pub fn write_outputs(
         written.push(plot(out, env, summary.trials - summary.failed, numbers.orbital_frequency_hz)?);
     }
     written.push(out.write_json("summary.json", &summary)?);
-    written.push(out.write_json("campaign.json", manifest)?);
+    written.push(out.write_json("campaign.json", &sealed)?);
     Ok((summary, written))
 }
 

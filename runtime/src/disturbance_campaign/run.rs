@@ -7,7 +7,7 @@ use super::envelope::TrackedEnvelopes;
 use super::kind::{SpectrumPlan, SpectrumRecord};
 use super::report::{write_outputs, write_spectrum_csv};
 use super::summary::Summary;
-use crate::campaign::{run_pool, CampaignError, Plan, Shards, TrialOutcome, Work};
+use crate::campaign::{run_pool, CampaignError, Manifest, Plan, Shards, TrialOutcome, Work};
 use crate::output::OutputDir;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
@@ -64,7 +64,10 @@ pub fn run_spectrum(
     }
     let work = Work { trials: run.lines.len() as u64, ticks: run.ticks, wall_s: run.wall_s, jobs };
     let finished = run.lines.len() as u64;
-    let manifest = sp.manifest_for(shard.map(|(i, n)| [i, n]), work, run.interrupted.then_some(finished));
+    let manifest = Manifest {
+        plan: Some(plan.source()?),
+        ..sp.manifest_for(shard.map(|(i, n)| [i, n]), work, run.interrupted.then_some(finished))
+    };
     let env = env.into_inner().expect("no trial panics holding the envelopes");
     let (summary, written) = write_outputs(out, &manifest, &run.lines, &env)?;
     Ok(Some(SpectrumRun { summary, written, finished, of: indices.len() as u64, work, interrupted: run.interrupted }))

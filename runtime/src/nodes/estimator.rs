@@ -13,7 +13,7 @@ use finepoint_plant::validate::ConfigError;
 use finepoint_sensors::gyro::Gyro;
 use finepoint_sensors::star_tracker::StarTracker;
 use finepoint_sensors::telescope::Telescope;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use std::time::Instant;
 
 /// What the flight estimator knows: the flight model's inertia and the sensor specs.
@@ -36,20 +36,32 @@ fn sensor_model_of(scn: &Scenario, flight: &FlightModel) -> Result<SensorModel, 
         inertia_moment_sigma: scn.flight_model.inertia_uncertainty_pct / 100.0,
         inertia_axis_sigma_rad: scn.flight_model.inertia_uncertainty_deg.to_radians(),
         star_tracker_alignment_sigma_rad: scn.flight_model.star_tracker_alignment_sigma_arcsec * ARCSEC_RAD,
-        actuator_torque_noise_b: actuator_torque_noise_b(flight),
     })
 }
 
-/// The actuators' white torque noise as the flight model states it,
-/// (N·m)²/Hz in body axes: with reaction wheels the body torque −Σ a_j n_j
-/// of independent motor noises of density ρ has the density ρ² Σ a_j a_jᵀ;
-/// the ideal torquer has none. Without it the filter was 4 orders
-/// overconfident (the RW400 assumption of 1e-8 N·m/√Hz on the 4-wheel
-/// pyramid gave NEES 1 489 and 1.93″ RMS against 0.32″ without noise).
-fn actuator_torque_noise_b(flight: &FlightModel) -> Matrix3<f64> {
-    let Some(set) = &flight.wheels else { return Matrix3::zeros() };
-    let rho2 = set.torque_noise_nm_rt_hz.powi(2);
-    set.spin_axes_b().iter().map(|a| a * a.transpose() * rho2).sum()
+/// With reaction wheels the filter's rate noise also carries the wheels'
+/// white torque noise, as the flight model's wheel data gives it: the body
+/// torque −Σ a_j n_j has the density ρ·√(Σ_j a_ji²) on body axis i, so the
+/// angular acceleration has at most that over the smallest principal
+/// moment, added in quadrature to `rate_noise_rad_s_per_rts` (the
+/// unmodelled dynamics). Without it the filter was 4 orders
+/// overconfident: the RW400 assumption of 1e-8 N·m/√Hz on the 4-wheel
+/// pyramid gave NEES 1 489 and 1.93″ RMS against 0.32″ without noise.
+fn with_wheel_noise(
+    flight: &FlightModel,
+    model: &SensorModel,
+    mut cfg: finepoint_estimator::MekfConfig,
+) -> finepoint_estimator::MekfConfig {
+    let Some(set) = &flight.wheels else { return cfg };
+    let rho = set.torque_noise_nm_rt_hz;
+    if rho > 0.0 {
+        let axes = set.spin_axes_b();
+        let per_axis = (0..3).map(|i| axes.iter().map(|a| a[i] * a[i]).sum::<f64>().sqrt()).fold(0.0, f64::max);
+        let j_min = model.inertia_b_kg_m2.symmetric_eigenvalues().min();
+        let q = rho * per_axis / j_min;
+        cfg.rate_noise_rad_s_per_rts = cfg.rate_noise_rad_s_per_rts.hypot(q);
+    }
+    cfg
 }
 
 /// The estimator node.
@@ -65,8 +77,9 @@ impl EstimatorNode {
     pub fn from_scenario(scn: &Scenario) -> Result<Self, EstimatorError> {
         let flight = scn.flight_model()?;
         let model = sensor_model_of(scn, &flight)?;
+        let cfg = with_wheel_noise(&flight, &model, scn.estimator.clone());
         let wheels = flight.wheels.as_ref().map(|set| (set.inertia_kg_m2, set.spin_axes_b()));
-        Ok(Self { mekf: Mekf::new(model, scn.estimator.clone(), scn.clock.period_s)?, wheels })
+        Ok(Self { mekf: Mekf::new(model, cfg, scn.clock.period_s)?, wheels })
     }
 
     /// The filter inside.

@@ -6,8 +6,57 @@ use serde::{Deserialize, Serialize};
 
 /// First bytes of every log.
 pub const MAGIC: [u8; 8] = *b"FPLOG\0\r\n";
-/// The format version this build writes and reads.
-pub const FORMAT_VERSION: u32 = 4;
+/// The format version this build writes and reads (5: a trailer ends a
+/// log that was finished; version 4 logs, without one, are refused).
+pub const FORMAT_VERSION: u32 = 5;
+
+/// The channel byte of the trailer's frame (never a record's channel).
+pub const TRAILER_CHANNEL: u8 = 0xFF;
+
+/// How the run that wrote a log ended, as its trailer says.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogEnd {
+    /// The run completed every tick.
+    Completed = 0,
+    /// The run failed part-way (a node died or hung, a numeric fault).
+    Failed = 1,
+    /// SIGINT/SIGTERM stopped the run part-way.
+    Interrupted = 2,
+}
+
+impl LogEnd {
+    /// From the trailer's word.
+    pub fn from_u32(v: u32) -> Option<Self> {
+        [LogEnd::Completed, LogEnd::Failed, LogEnd::Interrupted].into_iter().find(|e| *e as u32 == v)
+    }
+
+    /// As summary.json's `status` spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            LogEnd::Completed => "completed",
+            LogEnd::Failed => "failed",
+            LogEnd::Interrupted => "interrupted",
+        }
+    }
+}
+
+/// The payload of the trailer, the last frame of a finished log
+/// (channel [`TRAILER_CHANNEL`], tick = the tick count): what a reader
+/// checks the records against. A log without it was cut or its writer killed.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
+pub struct Trailer {
+    /// Ticks in the log.
+    pub ticks: u64,
+    /// Records before the trailer (4 per tick).
+    pub records: u64,
+    /// SHA-256 over every record's bytes (frame head, payload, checksum), in order.
+    pub digest: [u8; 32],
+    /// How the run ended ([`LogEnd`] as a number).
+    pub end: u32,
+    /// Zero.
+    pub reserved: u32,
+}
 
 /// Bytes of a record's head: channel (1), tick (8, LE), payload length (4, LE).
 pub const FRAME_HEAD_BYTES: usize = 13;

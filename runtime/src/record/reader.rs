@@ -1,9 +1,12 @@
 //! Reading a log, validating everything: magic, version, header checksum,
-//! and for each record its completeness, channel, length, checksum and
-//! order. Every error names the record and its byte offset; nothing panics.
+//! for each record its completeness, channel, length, checksum and order,
+//! and the trailer that ends a finished log (its tick and record counts and
+//! the SHA-256 of the records). Every error names the record and its byte
+//! offset; nothing panics.
 
-use super::format::{Applied, Channel, LogHeader, FORMAT_VERSION, MAGIC};
+use super::format::{Applied, Channel, LogEnd, LogHeader, Trailer, FORMAT_VERSION, MAGIC, TRAILER_CHANNEL};
 use finepoint_msgs::{Command, Estimate, SensorSample};
+use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
 /// Why a log could not be read.
@@ -39,6 +42,12 @@ pub enum LogError {
         /// What is wrong.
         reason: String,
     },
+    /// The log ends at a record boundary without its trailer.
+    #[error("{}", truncated_text(*ticks))]
+    Truncated {
+        /// Complete ticks read.
+        ticks: u64,
+    },
     /// A record is damaged, misplaced or cut off.
     #[error("record {record} at byte offset {offset}: {reason}")]
     Record {
@@ -49,6 +58,16 @@ pub enum LogError {
         /// What is wrong.
         reason: String,
     },
+}
+
+fn truncated_text(ticks: u64) -> String {
+    let at = match ticks {
+        0 => "truncated before its first tick".to_string(),
+        n => format!("truncated after tick {}", n - 1),
+    };
+    format!(
+        "{at}: the log ends without its trailer ({ticks} complete ticks); the run that wrote it was killed or the file was cut"
+    )
 }
 
 /// The four records of one tick.
@@ -75,6 +94,8 @@ pub struct Log {
     pub ticks: Vec<LoggedTick>,
     /// Records read.
     pub records: u64,
+    /// How the run ended, as the trailer says (None: no trailer read).
+    pub end: Option<LogEnd>,
 }
 
 struct Cursor<'a> {
@@ -126,7 +147,8 @@ pub fn read_log_prefix(path: &Path) -> Result<(Log, Option<LogError>), LogError>
 pub fn parse_log_prefix(buf: &[u8]) -> Result<(Log, Option<LogError>), LogError> {
     let mut c = Cursor { buf, pos: 0 };
     let header = parse_header(&mut c)?;
-    let mut log = Log { header, ticks: Vec::new(), records: 0 };
+    let mut log = Log { header, ticks: Vec::new(), records: 0, end: None };
+    let mut digest = Sha256::new();
     let order = [Channel::Sensors, Channel::Estimate, Channel::Command, Channel::Applied];
     let mut pending: Option<LoggedTick> = None;
     let mut index = 0u64;
@@ -149,6 +171,15 @@ pub fn parse_log_prefix(buf: &[u8]) -> Result<(Log, Option<LogError>), LogError>
                 Some(fail(format!("checksum mismatch in the {what} record framed as tick {tick} (the record is corrupted)"))),
             ));
         }
+        if ch == TRAILER_CHANNEL {
+            let trailer = check_trailer(&log, pending.is_some(), payload, &digest, buf.len() - c.pos).map_err(fail);
+            match trailer {
+                Ok(end) => log.end = Some(end),
+                Err(e) => return Ok((log, Some(e))),
+            }
+            return Ok((log, None));
+        }
+        digest.update(&buf[start..c.pos]);
         let Some(channel) = Channel::from_u8(ch) else {
             return Ok((log, Some(fail(format!("unknown channel {ch}")))));
         };
@@ -187,7 +218,36 @@ pub fn parse_log_prefix(buf: &[u8]) -> Result<(Log, Option<LogError>), LogError>
         let reason = format!("tick {} is incomplete: the log ends after {} of its 4 records", index / 4, index % 4);
         return Ok((log, Some(LogError::Record { record: index, offset: buf.len() as u64, reason })));
     }
-    Ok((log, None))
+    let ticks = log.ticks.len() as u64;
+    Ok((log, Some(LogError::Truncated { ticks })))
+}
+
+/// Check the trailer's payload against the records read before it (`in_tick`:
+/// a tick's records were cut short; `after`: bytes that follow the trailer).
+fn check_trailer(log: &Log, in_tick: bool, payload: &[u8], digest: &Sha256, after: usize) -> Result<LogEnd, String> {
+    if in_tick {
+        return Err(format!("the trailer cuts tick {} short", log.ticks.len()));
+    }
+    if payload.len() != std::mem::size_of::<Trailer>() {
+        return Err(format!("the trailer is {} bytes, expected {}", payload.len(), std::mem::size_of::<Trailer>()));
+    }
+    let t: Trailer = bytemuck::pod_read_unaligned(payload);
+    if (t.ticks, t.records) != (log.ticks.len() as u64, log.records) {
+        return Err(format!(
+            "the trailer counts {} ticks and {} records, the log holds {} and {}",
+            t.ticks,
+            t.records,
+            log.ticks.len(),
+            log.records
+        ));
+    }
+    if t.digest[..] != digest.clone().finalize()[..] {
+        return Err("the trailer's SHA-256 of the records does not match them (records were altered)".into());
+    }
+    if after > 0 {
+        return Err(format!("{after} bytes follow the trailer"));
+    }
+    LogEnd::from_u32(t.end).ok_or_else(|| format!("the trailer's end code {} is unknown", t.end))
 }
 
 /// Read a whole log; any damage is an error.

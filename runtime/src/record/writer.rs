@@ -1,10 +1,12 @@
-//! Writing a log as the run goes: buffered, flushed and renamed into place
-//! at the end. Until then the records go to `FILE.partial`, which after a
-//! crash holds a readable prefix — and an existing FILE is never clobbered
-//! by a run that did not finish.
+//! Writing a log as the run goes: buffered, ended by a trailer (tick count,
+//! SHA-256 of the records, how the run ended), flushed and renamed into
+//! place at the end. Until then the records go to `FILE.partial`, which
+//! after a crash holds a readable prefix without a trailer — and an
+//! existing FILE is never clobbered by a run that did not finish.
 
-use super::format::{Applied, Channel, LogHeader, FORMAT_VERSION, FRAME_HEAD_BYTES, MAGIC};
+use super::format::{Applied, Channel, LogEnd, LogHeader, Trailer, FORMAT_VERSION, FRAME_HEAD_BYTES, MAGIC, TRAILER_CHANNEL};
 use crate::scheduler::TickRecord;
+use sha2::{Digest, Sha256};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -16,6 +18,8 @@ pub struct LogWriter {
     path: PathBuf,
     records: u64,
     finished: bool,
+    /// SHA-256 of every record so far, for the trailer.
+    digest: Sha256,
 }
 
 /// A log dropped before [`LogWriter::finish`] with no record written (the
@@ -31,8 +35,13 @@ impl Drop for LogWriter {
 }
 
 impl LogWriter {
-    /// Start a log at `path` with `header`.
+    /// Start a log at `path` with `header`; a directory at `path` is
+    /// refused here, before any record (the rename at the end would fail).
     pub fn create(path: &Path, header: &LogHeader) -> std::io::Result<Self> {
+        if path.is_dir() {
+            let why = "it is a directory: give the log's file name, e.g. DIR/run.fplog";
+            return Err(std::io::Error::new(std::io::ErrorKind::IsADirectory, why));
+        }
         let mut partial = path.as_os_str().to_owned();
         partial.push(".partial");
         let partial = PathBuf::from(partial);
@@ -43,7 +52,7 @@ impl LogWriter {
         out.write_all(&(json.len() as u32).to_le_bytes())?;
         out.write_all(&json)?;
         out.write_all(&crc32fast::hash(&json).to_le_bytes())?;
-        Ok(Self { out, partial, path: path.to_path_buf(), records: 0, finished: false })
+        Ok(Self { out, partial, path: path.to_path_buf(), records: 0, finished: false, digest: Sha256::new() })
     }
 
     /// One record: channel, tick, payload length, payload, then the CRC-32
@@ -51,17 +60,25 @@ impl LogWriter {
     /// CRC computed incrementally, so a record allocates nothing (the
     /// BufWriter's buffer is allocated once, in `create`).
     fn record(&mut self, channel: Channel, tick: u64, payload: &[u8]) -> std::io::Result<()> {
+        self.frame(channel as u8, tick, payload)?;
+        self.records += 1;
+        Ok(())
+    }
+
+    /// One frame (a record or the trailer), hashed into the digest.
+    fn frame(&mut self, channel: u8, tick: u64, payload: &[u8]) -> std::io::Result<()> {
         let mut head = [0u8; FRAME_HEAD_BYTES];
-        head[0] = channel as u8;
+        head[0] = channel;
         head[1..9].copy_from_slice(&tick.to_le_bytes());
         head[9..13].copy_from_slice(&(payload.len() as u32).to_le_bytes());
         let mut crc = crc32fast::Hasher::new();
         crc.update(&head);
         crc.update(payload);
-        self.out.write_all(&head)?;
-        self.out.write_all(payload)?;
-        self.out.write_all(&crc.finalize().to_le_bytes())?;
-        self.records += 1;
+        let crc = crc.finalize().to_le_bytes();
+        for part in [&head[..], payload, &crc] {
+            self.digest.update(part);
+            self.out.write_all(part)?;
+        }
         Ok(())
     }
 
@@ -87,8 +104,13 @@ impl LogWriter {
         self.records
     }
 
-    /// Flush, sync and move the log into place; returns its path.
-    pub fn finish(mut self) -> std::io::Result<PathBuf> {
+    /// Write the trailer (tick count, digest, how the run ended), flush,
+    /// sync and move the log into place; returns its path.
+    pub fn finish(mut self, end: LogEnd) -> std::io::Result<PathBuf> {
+        let ticks = self.records / 4;
+        let digest = self.digest.clone().finalize().into();
+        let trailer = Trailer { ticks, records: self.records, digest, end: end as u32, reserved: 0 };
+        self.frame(TRAILER_CHANNEL, ticks, bytemuck::bytes_of(&trailer))?;
         self.out.flush()?;
         self.out.get_ref().sync_all()?;
         std::fs::rename(&self.partial, &self.path)?;

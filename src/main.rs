@@ -629,9 +629,20 @@ fn exit_code(e: &anyhow::Error, signals: Option<&Signals>) -> u8 {
     }
 }
 
+/// `-1` for a numeric option is its value (then refused by the option's
+/// own check, naming it), not an unknown `-1` flag: in every subcommand.
+fn negative_numbers(cmd: clap::Command) -> clap::Command {
+    cmd.allow_negative_numbers(true).mut_subcommands(negative_numbers)
+}
+
 fn main() -> ExitCode {
     let mut signals = None;
-    match dispatch(Cli::parse(), &mut signals) {
+    let matches = negative_numbers(<Cli as clap::CommandFactory>::command()).get_matches();
+    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(e) => e.exit(),
+    };
+    match dispatch(cli, &mut signals) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {}", error_text(&e));

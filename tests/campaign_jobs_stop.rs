@@ -29,6 +29,10 @@ fn jobs_above_the_bound_are_refused_and_below_it_capped_at_the_trials() {
     let dir = tempfile::tempdir().unwrap();
     let file = campaign(dir.path(), 2, 5.0);
     let out = dir.path().join("out");
+    // `-1` is a value of --jobs, refused as one (not an unknown flag).
+    let o = finepoint().args(["campaign", file.to_str().unwrap(), "--jobs", "-1"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && err.contains("'-1' for '--jobs") && !err.contains("unexpected argument"), "{err}");
     for jobs in ["100000".to_string(), (bound() + 1).to_string(), "0".into()] {
         let started = Instant::now();
         let o = finepoint()

@@ -56,6 +56,10 @@ fn merge_refuses_edited_and_foreign_lines_naming_shard_line_and_field() {
     let out = tmp.path().join("merged");
     let o = merge(&s, &out);
     assert!(o.status.success(), "untouched shards do not merge: {}", text(&o));
+    // Into one of its shards: refused, the shard untouched.
+    let before = std::fs::read(s[0].join("trials.jsonl")).unwrap();
+    assert_refused(&merge(&s, &s[0]), &["`--out`", "would overwrite it"]);
+    assert_eq!(std::fs::read(s[0].join("trials.jsonl")).unwrap(), before);
     let saved = std::fs::read(s[1].join("trials.jsonl")).unwrap();
     let restore = || std::fs::write(s[1].join("trials.jsonl"), &saved).unwrap();
     let shard1 = s[1].display().to_string();

@@ -36,3 +36,18 @@ pub fn refresh_crc(bytes: &mut [u8], payload_at: usize) {
     bytes[trailer + 13 + 16..trailer + 13 + 48].copy_from_slice(&digest);
     crc_of(bytes, trailer);
 }
+
+/// `bytes` with its header's JSON changed by `edit` (length and checksum
+/// rewritten, the records untouched).
+pub fn rewrite_header(bytes: &[u8], edit: impl Fn(&mut serde_json::Value)) -> Vec<u8> {
+    let len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let mut header: serde_json::Value = serde_json::from_slice(&bytes[16..16 + len]).unwrap();
+    edit(&mut header);
+    let json = serde_json::to_vec(&header).unwrap();
+    let mut out = bytes[..12].to_vec();
+    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    out.extend_from_slice(&json);
+    out.extend_from_slice(&crc32fast::hash(&json).to_le_bytes());
+    out.extend_from_slice(&bytes[16 + len + 4..]);
+    out
+}

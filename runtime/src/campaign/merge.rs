@@ -29,8 +29,19 @@ pub struct Shards {
     pub dirs: Vec<PathBuf>,
 }
 
+/// Refuse an `out` that is one of the shard directories `dirs` (the merge
+/// would overwrite the shard it reads).
+pub fn check_out(dirs: &[PathBuf], out: &Path) -> Result<(), MergeError> {
+    let Ok(target) = std::fs::canonicalize(out) else { return Ok(()) };
+    match dirs.iter().find(|d| std::fs::canonicalize(d).is_ok_and(|d| d == target)) {
+        Some(dir) => Err(MergeError::OutIsInput { out: out.to_path_buf(), dir: dir.clone() }),
+        None => Ok(()),
+    }
+}
+
 /// Merge closed-loop shard directories into `out`; returns the merged summary.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<CampaignSummary, CampaignError> {
+    check_out(dirs, out)?;
     let shards = collect_shards(dirs)?;
     let out = OutputDir::create(out)?;
     write_outputs(&out, &shards.manifest, &shards.lines)

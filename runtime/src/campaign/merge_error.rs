@@ -99,6 +99,14 @@ pub enum MergeError {
         /// What is wrong.
         message: String,
     },
+    /// `--out` is one of the shards.
+    #[error("`--out` {out} is the shard {dir}: the merge would overwrite it; give another directory")]
+    OutIsInput {
+        /// The output directory.
+        out: PathBuf,
+        /// The shard it is.
+        dir: PathBuf,
+    },
     /// A shard's campaign.json lacks what merge checks its trials against.
     #[error("{dir}/campaign.json has no {what}: it was written before merge checked every line, or by a run that did not finish; rerun the shard")]
     Unsealed {

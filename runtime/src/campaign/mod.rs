@@ -46,7 +46,7 @@ pub use config::{
 pub use direct::run_direct;
 pub use dotted::{set_dotted, DottedKeyError};
 pub use draw::{draw_trial, draw_world, epoch_string, Dispersed, WorldDraw};
-pub use merge::{collect_shards, merge, MergeError, Shards};
+pub use merge::{check_out, collect_shards, merge, MergeError, Shards};
 pub use plan::{Level, LevelInfo, Plan};
 pub use pool::{run_pool, PoolRun, TrialOutcome};
 pub use report::{parse_lines, sha256_hex, write_outputs, write_trials, Manifest, PlanSource, SpectrumManifest, Work};

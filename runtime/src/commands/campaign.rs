@@ -9,7 +9,9 @@ mod trial;
 
 use super::run::Transport;
 use super::CommandError;
-use crate::campaign::{collect_shards, run_pool, write_outputs, CampaignSummary, Kind, Manifest, Plan, TrialOutcome, Work};
+use crate::campaign::{
+    check_out, collect_shards, run_pool, write_outputs, CampaignSummary, Kind, Manifest, Plan, TrialOutcome, Work,
+};
 use crate::disturbance_campaign::merge_spectrum;
 use crate::output::OutputDir;
 use crate::scheduler::RunError;
@@ -210,6 +212,7 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
 
 /// Merge shard directories into `out`; `Ok(false)` when a trial failed.
 pub fn run_merge(dirs: &[PathBuf], out: &Path) -> Result<bool, CommandError> {
+    check_out(dirs, out).map_err(crate::campaign::CampaignError::from)?;
     let shards = collect_shards(dirs)?;
     if shards.manifest.kind == Kind::Spectrum {
         let (summary, _) = merge_spectrum(&shards, &OutputDir::create(out)?)?;

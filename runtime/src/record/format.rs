@@ -78,6 +78,28 @@ pub struct LogHeader {
     pub mode: String,
 }
 
+impl LogHeader {
+    /// What a reader refuses in a header whose checksum is intact (a
+    /// crafted one): a transport or mode that no run writes, or a seed
+    /// that is not the recorded scenario's.
+    pub fn check(&self) -> Result<(), String> {
+        // "iceoryx2": the ipc transport's name in logs before 2026-12-16.
+        const TRANSPORTS: [&str; 4] = ["ipc", "inproc", "direct", "iceoryx2"];
+        if !TRANSPORTS.contains(&self.transport.as_str()) {
+            return Err(format!("transport {:?} is none of {TRANSPORTS:?}", self.transport));
+        }
+        let paced = self.mode.strip_prefix("paced x").and_then(|x| x.parse::<f64>().ok());
+        if self.mode != "lockstep" && !paced.is_some_and(|x| x.is_finite() && x > 0.0) {
+            return Err(format!("mode {:?} is neither \"lockstep\" nor \"paced xSPEEDUP\"", self.mode));
+        }
+        let scenario: toml::Table = toml::from_str(&self.scenario_toml).map_err(|e| format!("its scenario is not TOML: {e}"))?;
+        match scenario.get("seed").and_then(toml::Value::as_integer) {
+            Some(s) if s as u64 != self.seed => Err(format!("seed {} is not the recorded scenario's seed {s}", self.seed)),
+            _ => Ok(()),
+        }
+    }
+}
+
 /// A record's channel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Channel {

@@ -133,7 +133,9 @@ fn parse_header(c: &mut Cursor<'_>) -> Result<LogHeader, LogError> {
     if crc32fast::hash(json) != crc {
         return Err(bad(16, "header checksum mismatch (the header is corrupted)"));
     }
-    serde_json::from_slice(json).map_err(|e| bad(16, &format!("header is not valid: {e}")))
+    let header: LogHeader = serde_json::from_slice(json).map_err(|e| bad(16, &format!("header is not valid: {e}")))?;
+    header.check().map_err(|e| bad(16, &format!("header is not valid: {e}")))?;
+    Ok(header)
 }
 
 /// Read as much of a log as is valid: the header, the complete ticks, and
@@ -194,6 +196,17 @@ pub fn parse_log_prefix(buf: &[u8]) -> Result<(Log, Option<LogError>), LogError>
         if channel != expected || tick != expected_tick {
             let msg = format!("found {} for tick {tick}, expected {} for tick {expected_tick}", channel.name(), expected.name());
             return Ok((log, Some(fail(msg))));
+        }
+        // The message's own tick must be its frame's (a crafted record
+        // with an intact checksum would otherwise stall a replay).
+        let own = match channel {
+            Channel::Sensors => Some(bytemuck::pod_read_unaligned::<SensorSample>(payload).tick),
+            Channel::Estimate => Some(bytemuck::pod_read_unaligned::<Estimate>(payload).tick),
+            Channel::Command => Some(bytemuck::pod_read_unaligned::<Command>(payload).tick),
+            Channel::Applied => None,
+        };
+        if let Some(own) = own.filter(|t| *t != tick) {
+            return Ok((log, Some(fail(format!("the {} message says tick {own}, framed as tick {tick}", channel.name())))));
         }
         let t = pending.get_or_insert(LoggedTick {
             tick,

@@ -46,6 +46,11 @@ fn sigint_stops_a_campaign_and_keeps_the_finished_trials() {
     assert_eq!(manifest["interrupted_after"].as_u64(), Some(done as u64), "{manifest}");
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["trials"].as_u64(), Some(done as u64), "{summary}");
+    assert_eq!(
+        summary["interrupted_after"].as_u64(),
+        Some(done as u64),
+        "summary.json does not say it was interrupted: {summary}"
+    );
     // The interrupted shard is refused by a merge, by name.
     let merged = dir.path().join("merged");
     let o = finepoint().args(["campaign", "merge", out.to_str().unwrap(), "--out", merged.to_str().unwrap()]).output().unwrap();

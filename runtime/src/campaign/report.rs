@@ -112,7 +112,8 @@ pub fn write_trials(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> R
 /// Write every output of `lines` (sorted by index) into `out`; returns the summary.
 pub fn write_outputs(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> Result<CampaignSummary, CampaignError> {
     let parsed = parse_lines(lines, &out.path("trials.jsonl"))?;
-    let summary = summarise(&manifest.campaign, &manifest.levels, &parsed, manifest.work.throughput());
+    let mut summary = summarise(&manifest.campaign, &manifest.levels, &parsed, manifest.work.throughput());
+    summary.interrupted_after = manifest.interrupted_after;
     let sealed = write_trials(out, manifest, lines)?;
     out.write_json("summary.json", &summary)?;
     out.write_csv("summary.csv", &summary.csv_rows())?;

@@ -109,6 +109,10 @@ pub struct CampaignSummary {
     pub levels: Vec<LevelSummary>,
     /// Throughput.
     pub throughput: Throughput,
+    /// Set when SIGINT/SIGTERM stopped the campaign: the trials that had
+    /// finished (the ones summarised), as campaign.json states it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted_after: Option<u64>,
 }
 
 /// The few fields of a trial line the summary reads (everything else in
@@ -191,6 +195,7 @@ pub fn summarise(campaign: &str, levels: &[LevelInfo], trials: &[TrialLine], thr
         failed: trials.iter().filter(|t| t.status != "ok").count() as u64,
         levels,
         throughput,
+        interrupted_after: None,
     }
 }
 

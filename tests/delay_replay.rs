@@ -7,8 +7,8 @@
 //! never takes effect before its controller published it. Lockstep refuses
 //! "at_arrival", naming the key and the fix.
 
-use finepoint_runtime::commands::run::{execute, execute_with, Transport};
-use finepoint_runtime::record::{read_log, replay, LogEnd, LogHeader, LogWriter};
+use finepoint_runtime::commands::run::{create_log, execute, execute_with, Transport};
+use finepoint_runtime::record::{read_log, replay, LogEnd};
 use finepoint_runtime::scenario::{load_scenario, ApplyCommand, Scenario};
 use finepoint_runtime::scheduler::{Mode, TickRecord};
 use std::path::Path;
@@ -21,15 +21,8 @@ fn scenario(name: &str) -> Scenario {
 fn record_and_replay(scn: &Scenario, mode: Mode) -> Vec<TickRecord> {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("run.fplog");
-    let header = LogHeader {
-        finepoint_version: "test".into(),
-        scenario_name: scn.name.clone(),
-        scenario_toml: toml::to_string(scn).unwrap(),
-        seed: scn.seed,
-        transport: "inproc".into(),
-        mode: format!("{mode:?}"),
-    };
-    let mut w = LogWriter::create(&path, &header).unwrap();
+    // The header a `run --record` writes (its mode spelled as the CLI's).
+    let mut w = create_log(&path, scn, "inproc", mode).unwrap();
     let mut records = Vec::new();
     execute_with(scn, &Transport::Inproc, mode, &mut |t, _| {
         records.push(*t);

@@ -9,6 +9,7 @@
 //! `cargo bench --bench mcap_write`
 
 use finepoint_runtime::commands::run::{create_log, create_mcap, execute_with, Transport};
+use finepoint_runtime::record::LogEnd;
 use finepoint_runtime::scenario::load_scenario;
 use finepoint_runtime::scheduler::Mode;
 use hdrhistogram::Histogram;
@@ -62,7 +63,7 @@ fn main() {
         })
         .expect("paper-demo runs");
         let t = Instant::now();
-        log.finish().expect("log finish");
+        log.finish(LogEnd::Completed).expect("log finish");
         finish_ns[0] += ns(t);
         let t = Instant::now();
         mcap.finish().expect("mcap finish");

@@ -67,17 +67,7 @@ pub fn export_log(log: &Log, log_path: impl AsRef<Path>, out: &Path) -> Result<L
     for (t, re) in log.ticks.iter().zip(&reruns) {
         diff.add(t.tick, "sensors", &t.sample, &re.sample);
     }
-    let h = &log.header;
-    let info = McapRunInfo {
-        scenario_name: h.scenario_name.clone(),
-        scenario_toml: h.scenario_toml.clone(),
-        seed: h.seed,
-        finepoint_version: h.finepoint_version.clone(),
-        transport: h.transport.clone(),
-        mode: h.mode.clone(),
-        source: format!("log {}", log_path.as_ref().display()),
-        truth: diff.identical(),
-    };
+    let info = McapRunInfo::from_header(&log.header, format!("log {}", log_path.as_ref().display()), diff.identical());
     let mut w = McapWriter::create(out, &info)?;
     let mut stats = RunStats::new(&scn, 0.0, Latency::new(0, false));
     for (t, re) in log.ticks.iter().zip(&reruns) {

@@ -3,7 +3,7 @@
 //! to `OUT.partial` and renamed into place by [`McapWriter::finish`].
 
 use super::{messages, schema, topics};
-use crate::record::partial_path;
+use crate::record::{partial_path, LogHeader};
 use crate::run_report::TickMetrics;
 use crate::scheduler::TickRecord;
 use finepoint_msgs::{Command, Estimate, SensorSample};
@@ -54,6 +54,23 @@ pub struct McapRunInfo {
     pub source: String,
     /// Whether the truth channels are written.
     pub truth: bool,
+}
+
+impl McapRunInfo {
+    /// What a log header says of the run, with where the messages come
+    /// from and whether the truth channels are written.
+    pub fn from_header(h: &LogHeader, source: String, truth: bool) -> Self {
+        Self {
+            scenario_name: h.scenario_name.clone(),
+            scenario_toml: h.scenario_toml.clone(),
+            seed: h.seed,
+            finepoint_version: h.finepoint_version.clone(),
+            transport: h.transport.clone(),
+            mode: h.mode.clone(),
+            source,
+            truth,
+        }
+    }
 }
 
 /// Target uncompressed size of a chunk, bytes (the crate's default, 1 MiB).

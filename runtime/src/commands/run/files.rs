@@ -23,17 +23,7 @@ pub fn create_log(path: &std::path::Path, scn: &Scenario, transport: &str, mode:
 /// cannot be created is a usage error, found before the run starts.
 pub fn create_mcap(path: &std::path::Path, scn: &Scenario, transport: &str, mode: Mode) -> Result<McapWriter, CommandError> {
     crate::commands::replay::check_mcap_path(path)?;
-    let h = log_header(scn, transport, mode)?;
-    let info = McapRunInfo {
-        scenario_name: h.scenario_name,
-        scenario_toml: h.scenario_toml,
-        seed: h.seed,
-        finepoint_version: h.finepoint_version,
-        transport: h.transport,
-        mode: h.mode,
-        source: "run".into(),
-        truth: true,
-    };
+    let info = McapRunInfo::from_header(&log_header(scn, transport, mode)?, "run".into(), true);
     McapWriter::create(path, &info).map_err(|e| CommandError::Usage(e.to_string()))
 }
 

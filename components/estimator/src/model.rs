@@ -39,11 +39,10 @@ pub struct ProcessNoise {
 }
 
 impl ProcessNoise {
-    /// Isotropic densities per block θ, ω, b, τ, τ̇ (θ must be 0: the
+    /// The same density on every axis of each block ω, b, τ, τ̇ (the
     /// attitude error has no direct noise).
-    pub fn diagonal(q: [f64; 5]) -> Self {
-        debug_assert_eq!(q[0], 0.0, "the attitude block has no direct noise");
-        Self { rate_b: Matrix3::from_diagonal_element(q[1]), bias: q[2], torque: q[3], torque_rate: q[4] }
+    pub fn isotropic(rate: f64, bias: f64, torque: f64, torque_rate: f64) -> Self {
+        Self { rate_b: Matrix3::from_diagonal_element(rate), bias, torque, torque_rate }
     }
 }
 

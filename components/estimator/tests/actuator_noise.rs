@@ -13,6 +13,7 @@
 //! much across the boresight of the 6U, and this test fails.
 
 use finepoint_estimator::{Measurements, Mekf, MekfConfig, SensorModel, TorqueInput};
+use finepoint_plant::wheels::{WheelLayout, WheelSetConfig};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 const DT: f64 = 1.0;
@@ -41,13 +42,10 @@ fn rate_covariance_after_one_period(s: Matrix3<f64>) -> Matrix3<f64> {
 #[test]
 fn wheel_torque_noise_adds_j_inverse_s_j_inverse_to_the_rate_covariance() {
     let rho_nm_rt_hz: f64 = 1e-8;
-    let cant = 2f64.sqrt().atan();
-    let axes: Vec<Vector3<f64>> = (0..4)
-        .map(|j| {
-            let phi = std::f64::consts::FRAC_PI_4 + std::f64::consts::FRAC_PI_2 * j as f64;
-            Vector3::new(cant.sin() * phi.cos(), cant.sin() * phi.sin(), cant.cos())
-        })
-        .collect();
+    // The default pyramid: cant arctan √2 from body +z.
+    let pyramid = WheelSetConfig { layout: WheelLayout::Pyramid, ..WheelSetConfig::default() };
+    assert!((pyramid.cant_deg.to_radians() - 2f64.sqrt().atan()).abs() < 1e-12, "the closed form needs cant arctan √2");
+    let axes = pyramid.spin_axes_b();
     let s: Matrix3<f64> = axes.iter().map(|a| a * a.transpose() * rho_nm_rt_hz.powi(2)).sum();
     let added = rate_covariance_after_one_period(s) - rate_covariance_after_one_period(Matrix3::zeros());
     let j_inv = inertia().try_inverse().unwrap();

@@ -13,7 +13,7 @@ fn inertia() -> Matrix3<f64> {
 }
 
 fn q() -> ProcessNoise {
-    ProcessNoise::diagonal([0.0, 1e-18, 1e-19, 1e-22, 9e-24])
+    ProcessNoise::isotropic(1e-18, 1e-19, 1e-22, 9e-24)
 }
 
 fn exact(w: &Vector3<f64>, dt: f64) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {

@@ -1,6 +1,7 @@
 //! The finepoint command line: argument parsing and dispatch, nothing else.
 
 mod bench_cli;
+mod external_cli;
 
 use clap::{Args, Parser, Subcommand};
 use finepoint_plant::orbit::OrbitDispersion;
@@ -10,7 +11,7 @@ use finepoint_runtime::commands::{
 };
 use finepoint_runtime::disturbance_campaign::CampaignOptions;
 use finepoint_runtime::nodes::NodeError;
-use finepoint_runtime::process::{run_child, watch_signals, ChildError, ChildOptions, ExternalOptions, Role, StopSignals};
+use finepoint_runtime::process::{run_child, watch_signals, ChildError, ChildOptions, Role, StopSignals};
 use finepoint_runtime::scenario::{parse_overrides, Override};
 use finepoint_runtime::scheduler::{IpcOptions, Mode};
 use finepoint_runtime::transport::ipc::WaitStrategy;
@@ -203,12 +204,8 @@ struct RunArgs {
     /// Also write the run as MCAP (FILE.mcap, for Foxglove and other MCAP readers): every channel, the truth and the latency split, per tick (docs/mcap.md)
     #[arg(long)]
     mcap: Option<PathBuf>,
-    /// iceoryx2: do not start this node; wait for an external process to take its place (docs/wire-contract.md)
-    #[arg(long, value_enum, value_delimiter = ',')]
-    external: Vec<RoleArg>,
-    /// How long to wait for the external nodes to connect [s]
-    #[arg(long, default_value_t = 30.0)]
-    external_timeout_s: f64,
+    #[command(flatten)]
+    external: external_cli::ExternalArgs,
     /// Ask for a 1 ns timer slack, SCHED_FIFO and mlockall (scheduler and nodes) where permitted; summary.json → realtime says what was got
     #[arg(long)]
     realtime: bool,
@@ -408,29 +405,6 @@ fn ipc_options(spin_us: u64, stop: &Signals, pin: Option<Vec<usize>>) -> anyhow:
     Ok(IpcOptions { exe, wait, stop: Some(Arc::clone(&stop.stop)), prefix: None, pin, external: Default::default() })
 }
 
-/// `--external` and `--external-timeout-s` of `run`.
-fn external_options(roles: &[RoleArg], timeout_s: f64, scenario: &std::path::Path) -> anyhow::Result<ExternalOptions> {
-    if !(timeout_s.is_finite() && (0.1..=86_400.0).contains(&timeout_s)) {
-        return Err(usage(format!("`--external-timeout-s` = {timeout_s} is not allowed: 0.1 to 86400 s")));
-    }
-    let mut names: Vec<&'static str> = Vec::new();
-    for r in roles {
-        let name = match r {
-            RoleArg::Estimator => "estimator",
-            RoleArg::Controller => "controller",
-            RoleArg::BenchPong => return Err(usage("`--external` takes estimator or controller".into())),
-        };
-        if !names.contains(&name) {
-            names.push(name);
-        }
-    }
-    Ok(ExternalOptions {
-        roles: names,
-        timeout: std::time::Duration::from_secs_f64(timeout_s),
-        scenario: Some(scenario.to_path_buf()),
-    })
-}
-
 /// Parse `--set` arguments (a bad one is a usage error).
 fn overrides(set: &[String]) -> anyhow::Result<Vec<Override>> {
     parse_overrides(set).map_err(usage)
@@ -497,13 +471,13 @@ fn dispatch(cli: Cli, signals: &mut Option<Signals>) -> anyhow::Result<ExitCode>
             }
             let sig = signals.insert(watch_signals()?);
             let transport = match a.transport {
-                TransportArg::Inproc if !a.external.is_empty() => {
+                TransportArg::Inproc if !a.external.external.is_empty() => {
                     return Err(usage("`--external` needs `--transport ipc` (an external node is another process)".into()))
                 }
                 TransportArg::Inproc => run::Transport::Inproc,
                 TransportArg::Ipc => {
                     let mut o = ipc_options(a.spin_us, sig, a.pin)?;
-                    o.external = external_options(&a.external, a.external_timeout_s, &a.scenario)?;
+                    o.external = a.external.options(&a.scenario).map_err(usage)?;
                     run::Transport::Ipc(o)
                 }
             };

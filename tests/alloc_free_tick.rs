@@ -203,6 +203,7 @@ fn a_record_written_to_the_log_does_not_allocate() {
         seed: scn.seed,
         transport: "inproc".into(),
         mode: "lockstep".into(),
+        contract_version: finepoint_msgs::CONTRACT_VERSION,
     };
     let mut log = LogWriter::create(&path, &header).unwrap();
     for r in &run.records[..20] {

@@ -4,12 +4,18 @@
 //! payload type differs (iceoryx2's `IncompatibleTypes`) is reported with
 //! the channel and the expected and offered type name, size and alignment.
 
-use finepoint_msgs::{role, Command, Estimate, Hello, SensorSample, WireLayout, CONTRACT_VERSION};
-use finepoint_runtime::process::{check_hello, prefix_files, unique_prefix, PrefixGuard, RoleContract};
+use finepoint_msgs::{command_mode, role, Command, Estimate, Hello, SensorSample, WireLayout, CONTRACT_VERSION};
+use finepoint_runtime::process::{prefix_files, unique_prefix, PrefixGuard, RoleContract};
 use finepoint_runtime::transport::ipc::{IpcNode, WaitStrategy};
 
+/// A correct Hello of `role` (a controller commanding a body torque).
 fn good(role: &str) -> Hello {
-    RoleContract::of(role).unwrap().hello(4242)
+    RoleContract::of(role).unwrap().hello(4242, command_mode::BODY_TORQUE)
+}
+
+/// The check of a run whose `--external-command` is body torque.
+fn check_hello(h: &Hello) -> Result<&'static str, (Option<&'static str>, String)> {
+    finepoint_runtime::process::check_hello(h, command_mode::BODY_TORQUE)
 }
 
 #[test]
@@ -48,6 +54,25 @@ fn every_difference_is_named() {
     assert!(msg.contains("alignment 4 (expected 8)"), "{msg}");
     assert!(msg.contains("channel `command`: offered my::Command"), "{msg}");
     assert!(msg.contains(&format!("type name \"my::Command\" (expected \"{}\")", Command::TYPE_NAME)), "{msg}");
+}
+
+#[test]
+fn a_controller_commanding_otherwise_than_the_run_is_refused_naming_both() {
+    let mut h = good("controller");
+    h.command_mode = command_mode::WHEELS;
+    let (role, msg) = check_hello(&h).unwrap_err();
+    assert_eq!(role, Some("controller"));
+    assert!(msg.contains("command_mode 2 (wheels)"), "{msg}");
+    assert!(msg.contains("`--external-command` is body_torque"), "{msg}");
+    // The same Hello is right for a run that expects wheel torques.
+    assert_eq!(finepoint_runtime::process::check_hello(&h, command_mode::WHEELS), Ok("controller"));
+    // The estimator commands nothing: its Hello says 0 whatever the run's mode.
+    let est = good("estimator");
+    assert_eq!(est.command_mode, command_mode::NONE);
+    assert_eq!(finepoint_runtime::process::check_hello(&est, command_mode::WHEELS), Ok("estimator"));
+    let mut est = est;
+    est.command_mode = command_mode::BODY_TORQUE;
+    assert!(check_hello(&est).unwrap_err().1.contains("an estimator's Hello says 0"));
 }
 
 #[test]

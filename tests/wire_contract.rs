@@ -11,12 +11,15 @@
 //! reordering of two same-size fields changes the layout hash.
 
 use finepoint_msgs::{
-    layout_hash, role, Command, Estimate, Hello, SensorSample, WireField, WireLayout, CONTRACT_VERSION, HELLO_MAGIC,
+    command_mode, layout_hash, rejected, role, Command, Estimate, Hello, HelloReply, SensorSample, WireField, WireLayout,
+    CONTRACT_VERSION, HELLO_MAGIC, REPLY_MAGIC,
 };
 use finepoint_runtime::nodes::STOP_TICK;
 use finepoint_runtime::process::RoleContract;
 use finepoint_runtime::transport::ipc::{channel, event_settings, EVENT_ID, PUBSUB_QOS, SERVICE_ROOT};
 use std::path::Path;
+
+mod generated_doc;
 
 fn doc_path() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/wire-contract.md")
@@ -27,7 +30,7 @@ fn doc_path() -> std::path::PathBuf {
 fn services_table() -> String {
     let est = RoleContract::of("estimator").unwrap();
     let ctl = RoleContract::of("controller").unwrap();
-    let rows: [(&str, String, &str, &str); 4] = [
+    let rows: [(&str, String, &str, &str); 5] = [
         (channel::SENSORS, est.input.type_name.clone(), "scheduler", "estimator"),
         (
             channel::ESTIMATE,
@@ -37,6 +40,7 @@ fn services_table() -> String {
         ),
         (channel::COMMAND, ctl.output.type_name.clone(), "controller", "scheduler"),
         (channel::HELLO, Hello::TYPE_NAME.to_string(), "each external node", "scheduler"),
+        (channel::HELLO_REPLY, HelloReply::TYPE_NAME.to_string(), "scheduler", "each external node"),
     ];
     assert_eq!(est.input_channel, channel::SENSORS);
     assert_eq!(ctl.input_channel, channel::ESTIMATE);
@@ -94,11 +98,21 @@ fn constants_table() -> String {
         "| name | value |\n|---|---|\n\
 | stop tick | `{STOP_TICK}` (u64::MAX) |\n\
 | `Hello.magic` | `{HELLO_MAGIC:#018x}` (\"FPHELLO1\", little-endian) |\n\
-| `Hello.contract_version` | {CONTRACT_VERSION} |\n\
+| `HelloReply.magic` | `{REPLY_MAGIC:#018x}` (\"FPREPLY1\", little-endian) |\n\
+| `contract_version` (Hello, HelloReply; every type name ends in `::v{CONTRACT_VERSION}`) | {CONTRACT_VERSION} |\n\
 | `Hello.role` | {} = estimator, {} = controller |\n\
-| layout-hash type codes | uint8_t = 1, uint32_t = 2, uint64_t = 3, double = 4 (any other type: a code not listed) |\n",
+| `command_mode` | {} = none (the estimator), {} = body torque, {} = wheels |\n\
+| `Estimate.rejected` bits | {} = telescope sample gated out, {} = star-tracker sample gated out, {} = telescope sample gated but fused by the lock-out recovery, {} = star-tracker sample likewise |\n\
+| layout-hash type codes | uint8_t = 1, uint32_t = 2, uint64_t = 3, double = 4 (the only element types a finepoint message uses) |\n",
         role::ESTIMATOR,
-        role::CONTROLLER
+        role::CONTROLLER,
+        command_mode::NONE,
+        command_mode::BODY_TORQUE,
+        command_mode::WHEELS,
+        rejected::TELESCOPE,
+        rejected::STAR_TRACKER,
+        rejected::TELESCOPE_RECOVERED,
+        rejected::STAR_TRACKER_RECOVERED,
     )
 }
 
@@ -110,43 +124,14 @@ fn sections() -> Vec<(&'static str, String)> {
         ("Estimate", message_table::<Estimate>()),
         ("Command", message_table::<Command>()),
         ("Hello", message_table::<Hello>()),
+        ("HelloReply", message_table::<HelloReply>()),
         ("constants", constants_table()),
     ]
 }
 
-/// `doc` with every generated section replaced by its fresh text; Err
-/// names a section whose markers are missing.
-fn regenerate(doc: &str) -> Result<String, String> {
-    let mut out = doc.to_string();
-    for (name, body) in sections() {
-        let begin = format!("<!-- BEGIN GENERATED {name} -->\n");
-        let end = format!("<!-- END GENERATED {name} -->");
-        let b = out.find(&begin).ok_or_else(|| format!("no `{}` marker", begin.trim()))? + begin.len();
-        let e = out[b..].find(&end).ok_or_else(|| format!("no `{end}` marker"))? + b;
-        out.replace_range(b..e, &body);
-    }
-    Ok(out)
-}
-
 #[test]
 fn the_document_matches_the_types() {
-    let path = doc_path();
-    let doc = std::fs::read_to_string(&path).expect("docs/wire-contract.md exists");
-    let fresh = regenerate(&doc).unwrap_or_else(|e| panic!("docs/wire-contract.md: {e}"));
-    if std::env::var_os("FINEPOINT_BLESS").is_some() {
-        std::fs::write(&path, &fresh).unwrap();
-        return;
-    }
-    if fresh != doc {
-        let line =
-            doc.lines().zip(fresh.lines()).position(|(a, b)| a != b).unwrap_or(doc.lines().count().min(fresh.lines().count()));
-        panic!(
-            "docs/wire-contract.md differs from the Rust types at line {}:\n  doc:   {:?}\n  types: {:?}\nrun `FINEPOINT_BLESS=1 cargo test --release --test wire_contract` and review the diff",
-            line + 1,
-            doc.lines().nth(line).unwrap_or(""),
-            fresh.lines().nth(line).unwrap_or("")
-        );
-    }
+    generated_doc::check_page(&doc_path(), &sections(), "wire_contract");
 }
 
 #[test]
@@ -174,19 +159,31 @@ fn fields_tile_every_message_without_padding() {
     assert_tiles::<Estimate>();
     assert_tiles::<Command>();
     assert_tiles::<Hello>();
+    assert_tiles::<HelloReply>();
 }
 
 #[test]
 fn type_names_are_the_ones_iceoryx2_registers() {
     // The `#[type_name]` strings the messages' ZeroCopySend derive declares,
     // as the record log and iceoryx2 see them, spelled out here independently.
-    assert_eq!(SensorSample::TYPE_NAME, "finepoint::SensorSample::v3");
+    assert_eq!(SensorSample::TYPE_NAME, "finepoint::SensorSample::v4");
     assert_eq!(Estimate::TYPE_NAME, "finepoint::Estimate::v4");
-    assert_eq!(Command::TYPE_NAME, "finepoint::Command::v3");
-    assert_eq!(Hello::TYPE_NAME, "finepoint::Hello::v1");
+    assert_eq!(Command::TYPE_NAME, "finepoint::Command::v4");
+    assert_eq!(Hello::TYPE_NAME, "finepoint::Hello::v4");
+    assert_eq!(HelloReply::TYPE_NAME, "finepoint::HelloReply::v4");
+    // Every type name carries the contract version.
+    let suffix = format!("::v{CONTRACT_VERSION}");
+    for name in [SensorSample::TYPE_NAME, Estimate::TYPE_NAME, Command::TYPE_NAME, Hello::TYPE_NAME, HelloReply::TYPE_NAME] {
+        assert!(name.ends_with(&suffix), "{name} does not end in {suffix}");
+    }
     let msgs = Path::new(env!("CARGO_MANIFEST_DIR")).join("components/msgs/src");
-    let files =
-        [("sensor_sample.rs", SensorSample::TYPE_NAME), ("estimate.rs", Estimate::TYPE_NAME), ("command.rs", Command::TYPE_NAME)];
+    let files = [
+        ("sensor_sample.rs", SensorSample::TYPE_NAME),
+        ("estimate.rs", Estimate::TYPE_NAME),
+        ("command.rs", Command::TYPE_NAME),
+        ("hello.rs", Hello::TYPE_NAME),
+        ("hello_reply.rs", HelloReply::TYPE_NAME),
+    ];
     for (file, name) in files {
         let src = std::fs::read_to_string(msgs.join(file)).unwrap();
         assert!(src.contains(&format!("#[type_name(\"{name}\")]")), "{file} declares #[type_name(\"{name}\")]");
@@ -220,7 +217,7 @@ fn the_layout_hash_is_the_documented_fnv1a() {
         ("received_mono_ns", 128, 3, 1),
         ("publish_mono_ns", 136, 3, 1),
     ];
-    assert_eq!(Command::LAYOUT_HASH, reference_hash("finepoint::Command::v3", 144, 8, &fields));
+    assert_eq!(Command::LAYOUT_HASH, reference_hash("finepoint::Command::v4", 144, 8, &fields));
     // FNV-1a of the empty input is the offset basis; of "a", the published value.
     assert_eq!(reference_hash("", 0, 0, &[]), layout_hash("", 0, 0, &[]));
     assert_eq!(

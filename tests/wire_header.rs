@@ -5,7 +5,9 @@
 //! compiler's own layout of the structs — an independent implementation —
 //! is checked against Rust's. `FINEPOINT_BLESS=1` rewrites the file.
 
-use finepoint_msgs::{Command, Estimate, Hello, SensorSample, WireLayout, CONTRACT_VERSION, HELLO_MAGIC};
+use finepoint_msgs::{
+    Command, Estimate, Hello, HelloReply, SensorSample, WireLayout, CONTRACT_VERSION, HELLO_MAGIC, REPLY_MAGIC,
+};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -34,12 +36,15 @@ fn header() -> String {
 #ifndef FINEPOINT_WIRE_H\n#define FINEPOINT_WIRE_H\n\n#include <stddef.h>\n#include <stdint.h>\n\n",
     );
     writeln!(s, "#define FP_STOP_TICK UINT64_MAX\n#define FP_HELLO_MAGIC UINT64_C({HELLO_MAGIC:#018x})").unwrap();
+    writeln!(s, "#define FP_REPLY_MAGIC UINT64_C({REPLY_MAGIC:#018x})").unwrap();
+    writeln!(s, "#define FP_COMMAND_NONE 0u\n#define FP_COMMAND_BODY_TORQUE 1u\n#define FP_COMMAND_WHEELS 2u").unwrap();
     writeln!(s, "#define FP_CONTRACT_VERSION {CONTRACT_VERSION}u\n#define FP_ROLE_ESTIMATOR 1u\n#define FP_ROLE_CONTROLLER 2u\n")
         .unwrap();
     c_struct::<SensorSample>("sensor_sample", &mut s);
     c_struct::<Estimate>("estimate", &mut s);
     c_struct::<Command>("command", &mut s);
     c_struct::<Hello>("hello", &mut s);
+    c_struct::<HelloReply>("hello_reply", &mut s);
     s.push_str("#endif /* FINEPOINT_WIRE_H */\n");
     s
 }

@@ -8,13 +8,17 @@
 
 #define FP_STOP_TICK UINT64_MAX
 #define FP_HELLO_MAGIC UINT64_C(0x314f4c4c45485046)
-#define FP_CONTRACT_VERSION 3u
+#define FP_REPLY_MAGIC UINT64_C(0x31594c5045525046)
+#define FP_COMMAND_NONE 0u
+#define FP_COMMAND_BODY_TORQUE 1u
+#define FP_COMMAND_WHEELS 2u
+#define FP_CONTRACT_VERSION 4u
 #define FP_ROLE_ESTIMATOR 1u
 #define FP_ROLE_CONTROLLER 2u
 
-/* type_name "finepoint::SensorSample::v3": 224 bytes, alignment 8 */
-#define FP_SENSOR_SAMPLE_TYPE_NAME "finepoint::SensorSample::v3"
-#define FP_SENSOR_SAMPLE_LAYOUT_HASH UINT64_C(0x7abbe46d415580a0)
+/* type_name "finepoint::SensorSample::v4": 224 bytes, alignment 8 */
+#define FP_SENSOR_SAMPLE_TYPE_NAME "finepoint::SensorSample::v4"
+#define FP_SENSOR_SAMPLE_LAYOUT_HASH UINT64_C(0x74df305eea2efdf7)
 typedef struct fp_sensor_sample {
     uint64_t tick; /* -, control tick k; u64::MAX = stop */
     uint64_t t_ns; /* ns, simulation time t_k */
@@ -100,9 +104,9 @@ _Static_assert(offsetof(fp_estimate, compute_ns) == 2160, "fp_estimate.compute_n
 _Static_assert(offsetof(fp_estimate, received_mono_ns) == 2168, "fp_estimate.received_mono_ns");
 _Static_assert(offsetof(fp_estimate, publish_mono_ns) == 2176, "fp_estimate.publish_mono_ns");
 
-/* type_name "finepoint::Command::v3": 144 bytes, alignment 8 */
-#define FP_COMMAND_TYPE_NAME "finepoint::Command::v3"
-#define FP_COMMAND_LAYOUT_HASH UINT64_C(0x880014c41912cd9c)
+/* type_name "finepoint::Command::v4": 144 bytes, alignment 8 */
+#define FP_COMMAND_TYPE_NAME "finepoint::Command::v4"
+#define FP_COMMAND_LAYOUT_HASH UINT64_C(0x482cdf7889b63339)
 typedef struct fp_command {
     uint64_t tick; /* -, tick k of the Estimate answered; u64::MAX = stop */
     uint64_t t_ns; /* ns, simulation time t_k */
@@ -134,15 +138,15 @@ _Static_assert(offsetof(fp_command, compute_ns) == 120, "fp_command.compute_ns")
 _Static_assert(offsetof(fp_command, received_mono_ns) == 128, "fp_command.received_mono_ns");
 _Static_assert(offsetof(fp_command, publish_mono_ns) == 136, "fp_command.publish_mono_ns");
 
-/* type_name "finepoint::Hello::v1": 208 bytes, alignment 8 */
-#define FP_HELLO_TYPE_NAME "finepoint::Hello::v1"
-#define FP_HELLO_LAYOUT_HASH UINT64_C(0x5e8b1f0f4f88bdb4)
+/* type_name "finepoint::Hello::v4": 208 bytes, alignment 8 */
+#define FP_HELLO_TYPE_NAME "finepoint::Hello::v4"
+#define FP_HELLO_LAYOUT_HASH UINT64_C(0x717d80950a551334)
 typedef struct fp_hello {
     uint64_t magic; /* -, the bytes "FPHELLO1" as a little-endian u64 */
-    uint32_t contract_version; /* -, wire-contract version (3) */
+    uint32_t contract_version; /* -, wire-contract version (4) */
     uint32_t role; /* -, 1 = estimator, 2 = controller */
     uint32_t pid; /* -, the node's process id */
-    uint32_t reserved; /* -, always 0 */
+    uint32_t command_mode; /* -, controller: 1 = body torque, 2 = wheels; estimator: 0 */
     uint8_t input_type_name[64]; /* -, type name read, NUL-padded UTF-8 */
     uint64_t input_size; /* bytes, size of the message read */
     uint64_t input_alignment; /* bytes, alignment of the message read */
@@ -159,7 +163,7 @@ _Static_assert(offsetof(fp_hello, magic) == 0, "fp_hello.magic");
 _Static_assert(offsetof(fp_hello, contract_version) == 8, "fp_hello.contract_version");
 _Static_assert(offsetof(fp_hello, role) == 12, "fp_hello.role");
 _Static_assert(offsetof(fp_hello, pid) == 16, "fp_hello.pid");
-_Static_assert(offsetof(fp_hello, reserved) == 20, "fp_hello.reserved");
+_Static_assert(offsetof(fp_hello, command_mode) == 20, "fp_hello.command_mode");
 _Static_assert(offsetof(fp_hello, input_type_name) == 24, "fp_hello.input_type_name");
 _Static_assert(offsetof(fp_hello, input_size) == 88, "fp_hello.input_size");
 _Static_assert(offsetof(fp_hello, input_alignment) == 96, "fp_hello.input_alignment");
@@ -169,5 +173,61 @@ _Static_assert(offsetof(fp_hello, output_size) == 176, "fp_hello.output_size");
 _Static_assert(offsetof(fp_hello, output_alignment) == 184, "fp_hello.output_alignment");
 _Static_assert(offsetof(fp_hello, output_layout_hash) == 192, "fp_hello.output_layout_hash");
 _Static_assert(offsetof(fp_hello, publish_mono_ns) == 200, "fp_hello.publish_mono_ns");
+
+/* type_name "finepoint::HelloReply::v4": 856 bytes, alignment 8 */
+#define FP_HELLO_REPLY_TYPE_NAME "finepoint::HelloReply::v4"
+#define FP_HELLO_REPLY_LAYOUT_HASH UINT64_C(0xb26a60d675a4da4c)
+typedef struct fp_hello_reply {
+    uint64_t magic; /* -, the bytes "FPREPLY1" as a little-endian u64 */
+    uint32_t contract_version; /* -, wire-contract version (4) */
+    uint32_t accepted; /* -, 1 = accepted (open the data ports), 0 = refused (see reason) */
+    uint32_t pid; /* -, pid of the Hello answered (read only your own) */
+    uint32_t role; /* -, role of the Hello answered (0 if unknown) */
+    uint32_t command_mode; /* -, the run's --external-command: 1 = body torque, 2 = wheels; estimator 0 */
+    uint32_t actuator; /* -, 0 = ideal torquer, 1 = reaction wheels */
+    uint32_t wheel_count; /* -, reaction wheels (0, 3 or 4) */
+    uint32_t magnetorquer; /* -, 1 = magnetorquers present */
+    double period_s; /* s, control period T */
+    double target_q_rn[4]; /* -, target attitude q_rn, scalar first (Hamilton) */
+    double inertia_b_kg_m2[9]; /* kg·m², believed inertia, body frame, row-major */
+    double torque_limit_nm; /* N·m, per-axis body torque the controller may command and always get */
+    double wheel_axes_b[12]; /* -, wheel spin axes a_j, body frame, 3 per wheel */
+    double wheel_inertia_kg_m2; /* kg·m², rotor inertia about its spin axis */
+    double wheel_torque_limit_nm; /* N·m, motor torque limit per wheel */
+    double wheel_speed_limit_rad_s; /* rad/s, wheel speed limit, relative to the body */
+    double wheel_torque_lsb_nm; /* N·m, torque-command quantum (0 = none) */
+    double wheel_viscous_nm_s_rad; /* N·m·s/rad, bearing friction c_v */
+    double wheel_coulomb_nm; /* N·m, bearing friction τ_c */
+    double wheel_coulomb_smoothing_rad_s; /* rad/s, Ω_s of τ_c·tanh(Ω/Ω_s) */
+    double dipole_limit_am2[3]; /* A·m², magnetorquer dipole limit per body axis */
+    uint8_t reason[512]; /* -, why it was refused, NUL-padded UTF-8 */
+    uint64_t publish_mono_ns; /* ns, timing: CLOCK_MONOTONIC at publish */
+} fp_hello_reply;
+_Static_assert(sizeof(fp_hello_reply) == 856, "fp_hello_reply size");
+_Static_assert(_Alignof(fp_hello_reply) == 8, "fp_hello_reply alignment");
+_Static_assert(offsetof(fp_hello_reply, magic) == 0, "fp_hello_reply.magic");
+_Static_assert(offsetof(fp_hello_reply, contract_version) == 8, "fp_hello_reply.contract_version");
+_Static_assert(offsetof(fp_hello_reply, accepted) == 12, "fp_hello_reply.accepted");
+_Static_assert(offsetof(fp_hello_reply, pid) == 16, "fp_hello_reply.pid");
+_Static_assert(offsetof(fp_hello_reply, role) == 20, "fp_hello_reply.role");
+_Static_assert(offsetof(fp_hello_reply, command_mode) == 24, "fp_hello_reply.command_mode");
+_Static_assert(offsetof(fp_hello_reply, actuator) == 28, "fp_hello_reply.actuator");
+_Static_assert(offsetof(fp_hello_reply, wheel_count) == 32, "fp_hello_reply.wheel_count");
+_Static_assert(offsetof(fp_hello_reply, magnetorquer) == 36, "fp_hello_reply.magnetorquer");
+_Static_assert(offsetof(fp_hello_reply, period_s) == 40, "fp_hello_reply.period_s");
+_Static_assert(offsetof(fp_hello_reply, target_q_rn) == 48, "fp_hello_reply.target_q_rn");
+_Static_assert(offsetof(fp_hello_reply, inertia_b_kg_m2) == 80, "fp_hello_reply.inertia_b_kg_m2");
+_Static_assert(offsetof(fp_hello_reply, torque_limit_nm) == 152, "fp_hello_reply.torque_limit_nm");
+_Static_assert(offsetof(fp_hello_reply, wheel_axes_b) == 160, "fp_hello_reply.wheel_axes_b");
+_Static_assert(offsetof(fp_hello_reply, wheel_inertia_kg_m2) == 256, "fp_hello_reply.wheel_inertia_kg_m2");
+_Static_assert(offsetof(fp_hello_reply, wheel_torque_limit_nm) == 264, "fp_hello_reply.wheel_torque_limit_nm");
+_Static_assert(offsetof(fp_hello_reply, wheel_speed_limit_rad_s) == 272, "fp_hello_reply.wheel_speed_limit_rad_s");
+_Static_assert(offsetof(fp_hello_reply, wheel_torque_lsb_nm) == 280, "fp_hello_reply.wheel_torque_lsb_nm");
+_Static_assert(offsetof(fp_hello_reply, wheel_viscous_nm_s_rad) == 288, "fp_hello_reply.wheel_viscous_nm_s_rad");
+_Static_assert(offsetof(fp_hello_reply, wheel_coulomb_nm) == 296, "fp_hello_reply.wheel_coulomb_nm");
+_Static_assert(offsetof(fp_hello_reply, wheel_coulomb_smoothing_rad_s) == 304, "fp_hello_reply.wheel_coulomb_smoothing_rad_s");
+_Static_assert(offsetof(fp_hello_reply, dipole_limit_am2) == 312, "fp_hello_reply.dipole_limit_am2");
+_Static_assert(offsetof(fp_hello_reply, reason) == 336, "fp_hello_reply.reason");
+_Static_assert(offsetof(fp_hello_reply, publish_mono_ns) == 848, "fp_hello_reply.publish_mono_ns");
 
 #endif /* FINEPOINT_WIRE_H */

@@ -18,9 +18,13 @@ STOP_TICK = 2**64 - 1
 """`tick == u64::MAX` on a node's input: forward a stop message and exit."""
 
 HELLO_MAGIC = int.from_bytes(b"FPHELLO1", "little")
-CONTRACT_VERSION = 3
+REPLY_MAGIC = int.from_bytes(b"FPREPLY1", "little")
+CONTRACT_VERSION = 4
 ROLE_ESTIMATOR, ROLE_CONTROLLER = 1, 2
+COMMAND_NONE, COMMAND_BODY_TORQUE, COMMAND_WHEELS = 0, 1, 2
+COMMAND_MODES = {"body_torque": COMMAND_BODY_TORQUE, "wheels": COMMAND_WHEELS}
 TYPE_NAME_BYTES = 64
+REASON_BYTES = 512
 SERVICE_ROOT = "finepoint/"
 STATUS_LQR, STATUS_NO_ESTIMATE = 3, 5
 
@@ -48,7 +52,7 @@ class SensorSample(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::SensorSample::v3"
+        return "finepoint::SensorSample::v4"
 
 
 class Estimate(ctypes.Structure):
@@ -114,7 +118,7 @@ class Command(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::Command::v3"
+        return "finepoint::Command::v4"
 
 
 class Hello(ctypes.Structure):
@@ -125,7 +129,7 @@ class Hello(ctypes.Structure):
         ("contract_version", u32),
         ("role", u32),
         ("pid", u32),
-        ("reserved", u32),
+        ("command_mode", u32),
         ("input_type_name", u8 * TYPE_NAME_BYTES),
         ("input_size", u64),
         ("input_alignment", u64),
@@ -139,7 +143,45 @@ class Hello(ctypes.Structure):
 
     @staticmethod
     def type_name():
-        return "finepoint::Hello::v1"
+        return "finepoint::Hello::v4"
+
+
+class HelloReply(ctypes.Structure):
+    """scheduler -> external node, channel `hello_reply`: the answer to a Hello."""
+
+    _fields_ = [
+        ("magic", u64),
+        ("contract_version", u32),
+        ("accepted", u32),
+        ("pid", u32),
+        ("role", u32),
+        ("command_mode", u32),
+        ("actuator", u32),
+        ("wheel_count", u32),
+        ("magnetorquer", u32),
+        ("period_s", f64),
+        ("target_q_rn", f64 * 4),
+        ("inertia_b_kg_m2", f64 * 9),
+        ("torque_limit_nm", f64),
+        ("wheel_axes_b", f64 * 12),
+        ("wheel_inertia_kg_m2", f64),
+        ("wheel_torque_limit_nm", f64),
+        ("wheel_speed_limit_rad_s", f64),
+        ("wheel_torque_lsb_nm", f64),
+        ("wheel_viscous_nm_s_rad", f64),
+        ("wheel_coulomb_nm", f64),
+        ("wheel_coulomb_smoothing_rad_s", f64),
+        ("dipole_limit_am2", f64 * 3),
+        ("reason", u8 * REASON_BYTES),
+        ("publish_mono_ns", u64),
+    ]
+
+    @staticmethod
+    def type_name():
+        return "finepoint::HelloReply::v4"
+
+    def reason_text(self):
+        return bytes(self.reason).split(b"\0", 1)[0].decode("utf-8", "replace")
 
 
 _CODES = {u8: 1, u32: 2, u64: 3, f64: 4}
@@ -180,10 +222,12 @@ def _name_bytes(s):
     return (u8 * TYPE_NAME_BYTES)(*b)
 
 
-def make_hello(role, input_cls, output_cls):
-    """The Hello of this process as `role` reading `input_cls`, writing `output_cls`."""
+def make_hello(role, input_cls, output_cls, command_mode=COMMAND_NONE):
+    """The Hello of this process as `role` reading `input_cls`, writing
+    `output_cls`; a controller says what it commands (`command_mode`)."""
     h = Hello()
     h.magic, h.contract_version, h.role, h.pid = HELLO_MAGIC, CONTRACT_VERSION, role, os.getpid()
+    h.command_mode = command_mode
     h.input_type_name = _name_bytes(input_cls.type_name())
     h.input_size, h.input_alignment = ctypes.sizeof(input_cls), ctypes.alignment(input_cls)
     h.input_layout_hash = layout_hash(input_cls)
@@ -218,6 +262,64 @@ def open_channel(node, channel, cls):
         ) from e
     event = node.service_builder(name).event().open()
     return pubsub, event
+
+
+def wait(listener, slice_):
+    """Wait on `listener` up to `slice_`; True if woken by a notification.
+    With signal handling disabled (as the contract asks) iceoryx2 raises
+    ListenerWaitError (InterruptSignal) when any signal arrives: that is a
+    wake-up, not a failure, so it is caught and the caller simply retries."""
+    try:
+        return bool(listener.timed_wait(slice_))
+    except iox2.ListenerWaitError:
+        return False
+
+
+class Refused(Exception):
+    """The scheduler refused this node's Hello; str() is its reason."""
+
+
+def handshake(node, role, input_cls, output_cls, command_mode=COMMAND_NONE, timeout_s=30.0, scheduler_pid=0):
+    """Say hello and wait for the scheduler's answer, before opening any data
+    port. Returns (hello_publisher, reply): keep the publisher until the run
+    ends (a sample lives in its publisher's memory). Raises Refused with the
+    scheduler's reason, or SystemExit when no reply comes in `timeout_s` or
+    the scheduler process is gone."""
+    import time
+
+    reply_pubsub, reply_event = open_channel(node, "hello_reply", HelloReply)
+    replies = reply_pubsub.subscriber_builder().create()
+    reply_listener = reply_event.listener_builder().create()
+    hello_pubsub, hello_event = open_channel(node, "hello", Hello)
+    hello_pub = hello_pubsub.publisher_builder().create()
+    hello_notifier = hello_event.notifier_builder().create()
+    sample = hello_pub.loan_uninit()
+    hello = make_hello(role, input_cls, output_cls, command_mode)
+    hello.publish_mono_ns = monotonic_ns()
+    sample.write_payload(hello).send()
+    hello_notifier.notify()
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        wait(reply_listener, iox2.Duration.from_millis(100))
+        while True:
+            s = replies.receive()
+            if s is None:
+                break
+            r = HelloReply.from_buffer_copy(s.payload().contents)
+            s.delete()
+            if r.pid != os.getpid():
+                continue  # the answer to another external node
+            if r.accepted != 1:
+                raise Refused(r.reason_text())
+            return hello_pub, r
+        if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
+            raise SystemExit("the scheduler is gone before it answered this node's hello")
+    raise SystemExit(f"no reply to this node's hello within {timeout_s} s")
+
+
+def zero(struct):
+    """Set every byte of a ctypes struct (e.g. a loaned sample) to 0."""
+    ctypes.memset(ctypes.addressof(struct), 0, ctypes.sizeof(struct))
 
 
 def monotonic_ns():

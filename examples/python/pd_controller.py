@@ -4,9 +4,9 @@ serving as finepoint's controller over the documented wire contract
 (docs/wire-contract.md), with only the `iceoryx2` package (0.10.0) and
 ctypes mirrors of the messages.
 
-    finepoint run configs/paper-demo.toml --external controller
-    # then, in another shell, with the environment it prints:
-    env FINEPOINT_PREFIX=… … python3 examples/python/pd_controller.py
+    finepoint run configs/paper-demo.toml --external controller --external-env /tmp/fp.json
+    # then, in another shell, with the environment it wrote (or printed):
+    . /tmp/fp.sh && python3 examples/python/pd_controller.py
 
 Law, per tick k, from the Estimate of tick k (body frame):
     θ = rotation vector of q_rn* ⊗ q̂_bn (shortest way)
@@ -14,9 +14,14 @@ Law, per tick k, from the Estimate of tick k (body frame):
 J, T, q_rn and τ_max come from the environment the scheduler prints (the
 flight model's values, never the plant's truth); ωn and ζ from
 FINEPOINT_PD_WN_RAD_S (default 0.5) and FINEPOINT_PD_ZETA (default 0.9).
+
+What it commands follows FINEPOINT_EXTERNAL_COMMAND (the run's
+`--external-command`): `body_torque` (the default; with reaction wheels
+finepoint allocates u to the flight model's wheel set) or `wheels`, where
+this node turns u into wheel motor torques itself from the wheel data the
+environment gives (axes, rotor inertia, torque limit, friction law).
 """
 
-import ctypes
 import math
 import os
 import sys
@@ -72,6 +77,7 @@ class PdLaw:
         self.kp, self.kd = wn * wn, 2.0 * zeta * wn
 
     def torque(self, e):
+        """The PD law's body torque u for Estimate `e`, N·m."""
         theta = attitude_error_rad(self.q_rn, list(e.q_bn))
         acc = [-(self.kp * theta[i] + self.kd * e.omega_b_rad_s[i]) for i in range(3)]
         u = []
@@ -82,23 +88,92 @@ class PdLaw:
         return u
 
 
+class WheelAllocation:
+    """`--external-command wheels`: u → wheel motor torques, the way the
+    contract describes the wheels (the body feels −Σ τ_j a_j): the
+    pseudo-inverse of A = [a_1 … a_n], the gyroscopic term ω̂ × h_w added to
+    the torque the wheels must make, each motor command raised by the
+    bearing friction at the measured speed and rounded to the drive's LSB;
+    no null-space speed law, no momentum dumping."""
+
+    def __init__(self):
+        n = int(os.environ["FINEPOINT_WHEEL_COUNT"])
+        a = env_floats("FINEPOINT_WHEEL_AXES_B", 3 * n)
+        self.axes = [a[3 * j : 3 * j + 3] for j in range(n)]
+        self.j_w = float(os.environ["FINEPOINT_WHEEL_INERTIA_KG_M2"])
+        self.limit = float(os.environ["FINEPOINT_WHEEL_TORQUE_LIMIT_NM"])
+        self.lsb = float(os.environ["FINEPOINT_WHEEL_TORQUE_LSB_NM"])
+        self.c_v, self.tau_c, self.omega_s = env_floats("FINEPOINT_WHEEL_FRICTION", 3)
+        # A⁺ = Aᵀ (A Aᵀ)⁻¹, A the 3×n matrix of spin axes.
+        aat = [[sum(ax[r] * ax[c] for ax in self.axes) for c in range(3)] for r in range(3)]
+        inv = inverse3(aat)
+        self.pinv = [[sum(ax[k] * inv[k][r] for k in range(3)) for r in range(3)] for ax in self.axes]
+
+    def quantize(self, t):
+        """Clamped to the limit and rounded to the drive's LSB, as the wheel
+        will round it: the torque reported is then the one that acts."""
+        t = max(-self.limit, min(self.limit, t))
+        if self.lsb > 0.0:
+            top = math.floor(self.limit / self.lsb)
+            t = max(-top, min(top, round(t / self.lsb))) * self.lsb
+        return t
+
+    def friction(self, speed):
+        return -(self.c_v * speed + self.tau_c * math.tanh(speed / self.omega_s))
+
+    def command(self, u, e, cmd):
+        speeds = list(e.wheel_speed_rad_s)[: len(self.axes)]
+        h_w = [sum(self.j_w * w * ax[i] for w, ax in zip(speeds, self.axes)) for i in range(3)]
+        om = list(e.omega_b_rad_s)
+        gyro = [om[1] * h_w[2] - om[2] * h_w[1], om[2] * h_w[0] - om[0] * h_w[2], om[0] * h_w[1] - om[1] * h_w[0]]
+        want = [u[i] + gyro[i] for i in range(3)]
+        achieved = [-g for g in gyro]
+        for j, (ax, w) in enumerate(zip(self.axes, speeds)):
+            tau = -sum(self.pinv[j][i] * want[i] for i in range(3))
+            f = self.friction(w)
+            tau_cmd = self.quantize(tau - f)
+            cmd.wheel_torque_nm[j] = tau_cmd
+            for i in range(3):
+                achieved[i] -= ax[i] * (tau_cmd + f)
+        # What the body is expected to feel: the estimator learns from it.
+        cmd.torque_b_nm[:] = achieved
+
+
+def inverse3(m):
+    """The inverse of a 3×3 matrix (lists of rows)."""
+    (a, b, c), (d, e, f), (g, h, i) = m
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    adj = [
+        [e * i - f * h, c * h - b * i, b * f - c * e],
+        [f * g - d * i, a * i - c * g, c * d - a * f],
+        [d * h - e * g, b * g - a * h, a * e - b * d],
+    ]
+    return [[x / det for x in row] for row in adj]
+
+
 def main():
     prefix = os.environ.get("FINEPOINT_PREFIX")
     if not prefix:
         raise SystemExit("FINEPOINT_PREFIX is not set: start `finepoint run … --external controller` and use what it prints")
     scheduler_pid = int(os.environ.get("FINEPOINT_SCHEDULER_PID", "0"))
     law = PdLaw()
+    mode_name = os.environ.get("FINEPOINT_EXTERNAL_COMMAND", "body_torque")
+    if mode_name not in fw.COMMAND_MODES:
+        raise SystemExit(f"FINEPOINT_EXTERNAL_COMMAND={mode_name}: allowed are body_torque and wheels")
+    wheels = WheelAllocation() if mode_name == "wheels" else None
     node = fw.open_node(prefix, "controller")
 
-    # 1. Say hello first, so that a mismatched mirror is refused by name.
-    hello_pubsub, hello_event = fw.open_channel(node, "hello", fw.Hello)
-    hello_pub = hello_pubsub.publisher_builder().create()
-    hello_notifier = hello_event.notifier_builder().create()
-    sample = hello_pub.loan_uninit()
-    hello = fw.make_hello(fw.ROLE_CONTROLLER, fw.Estimate, fw.Command)
-    hello.publish_mono_ns = fw.monotonic_ns()
-    sample.write_payload(hello).send()
-    hello_notifier.notify()
+    # 1. Say hello and wait for the answer before opening any data port, so
+    #    that a mismatched mirror is refused by name (and told so).
+    try:
+        _hello_pub, reply = fw.handshake(
+            node, fw.ROLE_CONTROLLER, fw.Estimate, fw.Command, fw.COMMAND_MODES[mode_name], scheduler_pid=scheduler_pid
+        )
+    except fw.Refused as why:
+        print(f"pd_controller: refused by the scheduler: {why}", file=sys.stderr)
+        return 1
+    if reply.torque_limit_nm != law.tau_max:
+        print(f"pd_controller: the reply's torque limit {reply.torque_limit_nm} differs from the environment's", file=sys.stderr)
 
     # 2. Open the data ports; the run starts once they are connected.
     est_pubsub, est_event = fw.open_channel(node, "estimate", fw.Estimate)
@@ -111,7 +186,7 @@ def main():
     def publish(fill):
         s = publisher.loan_uninit()
         cmd = s.payload().contents  # the loaned shared-memory sample, written in place
-        ctypes.memset(ctypes.addressof(cmd), 0, ctypes.sizeof(cmd))
+        fw.zero(cmd)
         fill(cmd)
         cmd.publish_mono_ns = fw.monotonic_ns()
         s.assume_init().send()
@@ -119,7 +194,7 @@ def main():
 
     handled, idle_s = 0, 0.0
     while True:
-        listener.timed_wait(SLICE)
+        fw.wait(listener, SLICE)
         got = False
         while True:
             s = subscriber.receive()
@@ -140,7 +215,10 @@ def main():
                     c.status = fw.STATUS_NO_ESTIMATE
                 else:
                     t0 = fw.monotonic_ns()
-                    c.torque_b_nm[:] = law.torque(e)
+                    u = law.torque(e)
+                    c.torque_b_nm[:] = u
+                    if wheels is not None and e.wheel_count > 0:
+                        wheels.command(u, e, c)
                     c.solve_ns = fw.monotonic_ns() - t0
                     c.status = fw.STATUS_LQR  # a fixed law, no QP
                 c.compute_ns = fw.monotonic_ns() - rx_ns

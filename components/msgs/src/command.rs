@@ -47,7 +47,7 @@ pub mod status {
 /// The torque command for [t_k, t_k+1) (controller → scheduler).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::Command::v3")]
+#[type_name("finepoint::Command::v4")]
 pub struct Command {
     /// Control tick k.
     pub tick: u64,

@@ -10,8 +10,9 @@ use iceoryx2::prelude::ZeroCopySend;
 /// `Hello::magic`: the bytes "FPHELLO1" read as a little-endian u64.
 pub const HELLO_MAGIC: u64 = u64::from_le_bytes(*b"FPHELLO1");
 
-/// `Hello::contract_version`: bumped whenever the wire contract changes.
-pub const CONTRACT_VERSION: u32 = 3;
+/// `Hello::contract_version`: bumped whenever the wire contract changes;
+/// every message's type name ends in `::v` and this number.
+pub const CONTRACT_VERSION: u32 = 4;
 
 /// Bytes of a type name in a [`Hello`] (NUL-padded UTF-8).
 pub const TYPE_NAME_BYTES: usize = 64;
@@ -33,10 +34,33 @@ pub mod role {
     }
 }
 
+/// Values of [`Hello::command_mode`] and [`crate::HelloReply::command_mode`]:
+/// what an external controller commands (`--external-command`).
+pub mod command_mode {
+    /// Not a controller (the estimator's Hello).
+    pub const NONE: u32 = 0;
+    /// A body torque (`Command.torque_b_nm`); with reaction wheels finepoint
+    /// allocates it to the flight model's wheel set.
+    pub const BODY_TORQUE: u32 = 1;
+    /// Wheel motor torques and a magnetorquer dipole
+    /// (`Command.wheel_torque_nm`, `dipole_b_am2`), applied as given.
+    pub const WHEELS: u32 = 2;
+
+    /// The mode's name as `--external-command` spells it, or None.
+    pub fn name(code: u32) -> Option<&'static str> {
+        match code {
+            NONE => Some("none"),
+            BODY_TORQUE => Some("body_torque"),
+            WHEELS => Some("wheels"),
+            _ => None,
+        }
+    }
+}
+
 /// An external node's announcement (external node → scheduler), sent once.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::Hello::v1")]
+#[type_name("finepoint::Hello::v4")]
 pub struct Hello {
     /// [`HELLO_MAGIC`].
     pub magic: u64,
@@ -46,8 +70,8 @@ pub struct Hello {
     pub role: u32,
     /// The node's process id (reported as `processes.<role>` and watched).
     pub pid: u32,
-    /// Always 0.
-    pub reserved: u32,
+    /// One of [`command_mode`]: what a controller commands (0 for the estimator).
+    pub command_mode: u32,
     /// Type name of the message it reads, NUL-padded.
     pub input_type_name: [u8; TYPE_NAME_BYTES],
     /// Size of the message it reads, bytes.
@@ -94,27 +118,41 @@ impl std::fmt::Display for TypeOffer {
     }
 }
 
-fn name_bytes(s: &str) -> [u8; TYPE_NAME_BYTES] {
-    let mut out = [0u8; TYPE_NAME_BYTES];
-    let n = s.len().min(TYPE_NAME_BYTES);
+/// `s` as NUL-padded UTF-8 in `N` bytes, cut at a character boundary.
+pub(crate) fn text_bytes<const N: usize>(s: &str) -> [u8; N] {
+    let mut out = [0u8; N];
+    let mut n = s.len().min(N);
+    while !s.is_char_boundary(n) {
+        n -= 1;
+    }
     out[..n].copy_from_slice(&s.as_bytes()[..n]);
     out
 }
 
-fn name_str(b: &[u8; TYPE_NAME_BYTES]) -> String {
-    let end = b.iter().position(|c| *c == 0).unwrap_or(TYPE_NAME_BYTES);
+/// The text of NUL-padded UTF-8 bytes (up to the first NUL).
+pub(crate) fn text_str(b: &[u8]) -> String {
+    let end = b.iter().position(|c| *c == 0).unwrap_or(b.len());
     String::from_utf8_lossy(&b[..end]).into_owned()
 }
 
+fn name_bytes(s: &str) -> [u8; TYPE_NAME_BYTES] {
+    text_bytes(s)
+}
+
+fn name_str(b: &[u8; TYPE_NAME_BYTES]) -> String {
+    text_str(b)
+}
+
 impl Hello {
-    /// The Hello of a node of `role` in process `pid` reading `I` and writing `O`.
-    pub fn new<I: WireLayout, O: WireLayout>(role: u32, pid: u32) -> Self {
+    /// The Hello of a node of `role` in process `pid` reading `I` and
+    /// writing `O`, commanding as `command_mode` says (0 for the estimator).
+    pub fn new<I: WireLayout, O: WireLayout>(role: u32, pid: u32, command_mode: u32) -> Self {
         Self {
             magic: HELLO_MAGIC,
             contract_version: CONTRACT_VERSION,
             role,
             pid,
-            reserved: 0,
+            command_mode,
             input_type_name: name_bytes(I::TYPE_NAME),
             input_size: I::SIZE as u64,
             input_alignment: I::ALIGN as u64,

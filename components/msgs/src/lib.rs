@@ -29,6 +29,7 @@ mod command;
 mod deterministic;
 mod estimate;
 mod hello;
+mod hello_reply;
 pub mod layout;
 mod sensor_sample;
 mod wire;
@@ -36,7 +37,8 @@ mod wire;
 pub use command::{status, Command};
 pub use deterministic::{Deterministic, FieldKind, FieldSpec};
 pub use estimate::{rejected, Estimate};
-pub use hello::{role, Hello, TypeOffer, CONTRACT_VERSION, HELLO_MAGIC, TYPE_NAME_BYTES};
+pub use hello::{command_mode, role, Hello, TypeOffer, CONTRACT_VERSION, HELLO_MAGIC, TYPE_NAME_BYTES};
+pub use hello_reply::{actuator, HelloReply, MAX_WHEELS, REASON_BYTES, REPLY_MAGIC};
 pub use layout::{layout_hash, WireField, WireLayout, WireScalar, WireType};
 pub use sensor_sample::SensorSample;
 

@@ -7,7 +7,7 @@ use iceoryx2::prelude::ZeroCopySend;
 /// Sensor samples taken from the plant state at t_k (scheduler → estimator).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, ZeroCopySend, Pod, Zeroable)]
-#[type_name("finepoint::SensorSample::v3")]
+#[type_name("finepoint::SensorSample::v4")]
 pub struct SensorSample {
     /// Control tick k.
     pub tick: u64,

@@ -3,9 +3,9 @@
 //! is generated from these by `tests/wire_contract.rs`.
 
 use crate::layout::wire_layout;
-use crate::{Command, Estimate, Hello, SensorSample, ERROR_STATES, TYPE_NAME_BYTES};
+use crate::{Command, Estimate, Hello, HelloReply, SensorSample, ERROR_STATES, MAX_WHEELS, REASON_BYTES, TYPE_NAME_BYTES};
 
-wire_layout!(SensorSample, "finepoint::SensorSample::v3", {
+wire_layout!(SensorSample, "finepoint::SensorSample::v4", {
     tick: u64, "-", "control tick k; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     gyro_rad_s: [f64; 3], "rad/s", "gyro rate, body frame";
@@ -47,7 +47,7 @@ wire_layout!(Estimate, "finepoint::Estimate::v4", {
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
-wire_layout!(Command, "finepoint::Command::v3", {
+wire_layout!(Command, "finepoint::Command::v4", {
     tick: u64, "-", "tick k of the Estimate answered; u64::MAX = stop";
     t_ns: u64, "ns", "simulation time t_k";
     torque_b_nm: [f64; 3], "N·m", "commanded body torque for [t_k, t_k+1)";
@@ -63,12 +63,12 @@ wire_layout!(Command, "finepoint::Command::v3", {
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });
 
-wire_layout!(Hello, "finepoint::Hello::v1", {
+wire_layout!(Hello, "finepoint::Hello::v4", {
     magic: u64, "-", "the bytes \"FPHELLO1\" as a little-endian u64";
-    contract_version: u32, "-", "wire-contract version (3)";
+    contract_version: u32, "-", "wire-contract version (4)";
     role: u32, "-", "1 = estimator, 2 = controller";
     pid: u32, "-", "the node's process id";
-    reserved: u32, "-", "always 0";
+    command_mode: u32, "-", "controller: 1 = body torque, 2 = wheels; estimator: 0";
     input_type_name: [u8; TYPE_NAME_BYTES], "-", "type name read, NUL-padded UTF-8";
     input_size: u64, "bytes", "size of the message read";
     input_alignment: u64, "bytes", "alignment of the message read";
@@ -77,5 +77,32 @@ wire_layout!(Hello, "finepoint::Hello::v1", {
     output_size: u64, "bytes", "size of the message written";
     output_alignment: u64, "bytes", "alignment of the message written";
     output_layout_hash: u64, "-", "layout hash of the message written";
+    publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
+});
+
+wire_layout!(HelloReply, "finepoint::HelloReply::v4", {
+    magic: u64, "-", "the bytes \"FPREPLY1\" as a little-endian u64";
+    contract_version: u32, "-", "wire-contract version (4)";
+    accepted: u32, "-", "1 = accepted (open the data ports), 0 = refused (see reason)";
+    pid: u32, "-", "pid of the Hello answered (read only your own)";
+    role: u32, "-", "role of the Hello answered (0 if unknown)";
+    command_mode: u32, "-", "the run's --external-command: 1 = body torque, 2 = wheels; estimator 0";
+    actuator: u32, "-", "0 = ideal torquer, 1 = reaction wheels";
+    wheel_count: u32, "-", "reaction wheels (0, 3 or 4)";
+    magnetorquer: u32, "-", "1 = magnetorquers present";
+    period_s: f64, "s", "control period T";
+    target_q_rn: [f64; 4], "-", "target attitude q_rn, scalar first (Hamilton)";
+    inertia_b_kg_m2: [f64; 9], "kg·m²", "believed inertia, body frame, row-major";
+    torque_limit_nm: f64, "N·m", "per-axis body torque the controller may command and always get";
+    wheel_axes_b: [f64; 3 * MAX_WHEELS], "-", "wheel spin axes a_j, body frame, 3 per wheel";
+    wheel_inertia_kg_m2: f64, "kg·m²", "rotor inertia about its spin axis";
+    wheel_torque_limit_nm: f64, "N·m", "motor torque limit per wheel";
+    wheel_speed_limit_rad_s: f64, "rad/s", "wheel speed limit, relative to the body";
+    wheel_torque_lsb_nm: f64, "N·m", "torque-command quantum (0 = none)";
+    wheel_viscous_nm_s_rad: f64, "N·m·s/rad", "bearing friction c_v";
+    wheel_coulomb_nm: f64, "N·m", "bearing friction τ_c";
+    wheel_coulomb_smoothing_rad_s: f64, "rad/s", "Ω_s of τ_c·tanh(Ω/Ω_s)";
+    dipole_limit_am2: [f64; 3], "A·m²", "magnetorquer dipole limit per body axis";
+    reason: [u8; REASON_BYTES], "-", "why it was refused, NUL-padded UTF-8";
     publish_mono_ns: u64, "ns", "timing: CLOCK_MONOTONIC at publish";
 });

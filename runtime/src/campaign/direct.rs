@@ -95,6 +95,7 @@ pub fn run_direct(
         liveness: &mut alive,
         stop,
         peer_timeout: scn.timing.peer_timeout(),
+        allocation: None,
     };
     let mut outcome = drive(scn, DriveOptions { mode: Mode::Lockstep, on_tick }, ports);
     // A node's own failure explains the scheduler's view of it.

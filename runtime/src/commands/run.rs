@@ -146,13 +146,68 @@ pub fn execute_partial(
         Transport::Ipc(o) => crate::process::placement(o.pin),
     };
     let mut o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
+    name_external(&mut o.summary, transport);
+    Ok((o, outcome.failure))
+}
+
+/// Say in the summary which nodes were the user's own processes.
+fn name_external(summary: &mut RunSummary, transport: &Transport) {
     if let Transport::Ipc(opts) = transport {
-        o.summary.external = opts.external.roles.iter().map(|r| r.to_string()).collect();
+        summary.external = opts.external.roles.iter().map(|r| r.to_string()).collect();
         if opts.external.has("controller") {
-            o.summary.controller_law = "external controller (the user's process)".into();
+            summary.controller_law = "external controller (the user's process)".into();
         }
     }
-    Ok((o, outcome.failure))
+}
+
+/// The outcome of a run that failed before its first tick (a node that
+/// could not start, an external node refused or silent): no tick, status
+/// "failed" and the reason, so that summary.json says what happened.
+fn failed_at_start(scn: &Scenario, transport: &Transport, mode: Mode, e: &RunError) -> Result<RunOutcome, CommandError> {
+    let processes = Processes { scheduler: std::process::id(), estimator: 0, controller: 0 };
+    let placement = match transport {
+        Transport::Inproc => "in-process threads, unpinned".to_string(),
+        Transport::Ipc(o) => crate::process::placement(o.pin),
+    };
+    let mut o = summarise_run(scn, transport.name(), placement, mode, new_stats(scn, mode, 0.0), processes, Some(e))?;
+    name_external(&mut o.summary, transport);
+    Ok(o)
+}
+
+/// The checks of `--external…` that need the scenario (exit 2), and the
+/// removal of a previous run's `--external-env` files, so that a script
+/// waiting for them never reads a stale prefix.
+fn prepare_external(scn: &Scenario, transport: &Transport) -> Result<(), CommandError> {
+    let Transport::Ipc(opts) = transport else { return Ok(()) };
+    let ext = &opts.external;
+    if ext.has("controller") && ext.command == finepoint_msgs::command_mode::WHEELS {
+        let wheels = scn.flight_model()?.wheels.is_some();
+        if !wheels {
+            return Err(CommandError::Usage(format!(
+                "`--external-command wheels` needs reaction wheels: scenario {:?} has `[actuator] kind = \"ideal\"`; use body-torque (the default)",
+                scn.name
+            )));
+        }
+    }
+    if let Some(file) = &ext.env_file {
+        let (json, sh) = crate::process::env_file_paths(file);
+        for p in [&json, &sh] {
+            match std::fs::remove_file(p) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => return Err(CommandError::Usage(format!("`--external-env` {}: cannot replace it: {e}", p.display()))),
+            }
+        }
+        let dir = json.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+        if !dir.is_dir() {
+            return Err(CommandError::Usage(format!(
+                "`--external-env` {}: its directory {} does not exist",
+                json.display(),
+                dir.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// As [`execute_with`] (lockstep), with the estimator and controller called
@@ -236,6 +291,7 @@ fn summarise_run(
 pub fn run(r: &RunRequest) -> Result<bool, CommandError> {
     let started = std::time::Instant::now();
     let scn = load_scenario_with(&r.scenario, &r.overrides)?;
+    prepare_external(&scn, &r.transport)?;
     if let Some(path) = &r.junit {
         crate::junit::check_junit_path(path).map_err(CommandError::Usage)?;
     }
@@ -250,7 +306,13 @@ pub fn run(r: &RunRequest) -> Result<bool, CommandError> {
         files = files.with_mcap(w);
     }
     let got = crate::process::realtime::apply(r.realtime);
-    let (mut o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;
+    let (mut o, failure) = match execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))
+    {
+        Ok(run) => run,
+        // Failed before its first tick: the files still say so.
+        Err(CommandError::Run(e)) => (failed_at_start(&scn, &r.transport, r.mode, &e)?, Some(e)),
+        Err(e) => return Err(e),
+    };
     let p = &o.summary.processes;
     let nodes = [("estimator", p.estimator), ("controller", p.controller)];
     o.summary.realtime = crate::process::realtime::summary(r.realtime, got, &nodes);
@@ -283,7 +345,10 @@ pub fn run(r: &RunRequest) -> Result<bool, CommandError> {
             Ok(o.summary.status == "completed")
         }
         Some(e) => {
-            eprintln!("run {} at tick {}: the files above hold the ticks before", o.summary.status, o.summary.tick_reached);
+            match o.summary.tick_reached {
+                0 => eprintln!("run {} before its first tick: summary.json says why", o.summary.status),
+                t => eprintln!("run {} at tick {t}: the files above hold the ticks before", o.summary.status),
+            }
             Err(e.into())
         }
     }

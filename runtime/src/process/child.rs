@@ -11,7 +11,7 @@ use crate::pace::Pace;
 use crate::scenario::{parse_scenario, ScenarioError};
 use crate::transport::ipc::{IpcNode, IpcPublisher, WaitStrategy};
 use crate::transport::TransportError;
-use finepoint_msgs::{Command, Estimate, Hello, SensorSample};
+use finepoint_msgs::{command_mode, Command, Estimate, Hello, SensorSample};
 use std::io::{Read, Write};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -47,6 +47,9 @@ pub enum ChildError {
     /// The signal handler could not be installed.
     #[error("cannot install the SIGTERM handler: {0}")]
     Signal(std::io::Error),
+    /// An external node's handshake ended without acceptance.
+    #[error(transparent)]
+    Handshake(#[from] super::HandshakeError),
 }
 
 /// A flag set by SIGINT or SIGTERM.
@@ -99,28 +102,39 @@ pub fn run_child(role: Role, prefix: &str, opts: &ChildOptions) -> Result<u64, C
     let mut text = String::new();
     std::io::stdin().read_to_string(&mut text).map_err(ChildError::Stdin)?;
     let scn = parse_scenario(&text, Path::new("<scenario from the scheduler>"))?;
-    // An external node's Hello publisher is kept for the whole run.
-    let ready = |ipc: &IpcNode, name: &str| -> Result<Option<IpcPublisher<Hello>>, TransportError> {
+    // An external node says hello, and is answered, before it opens its
+    // data ports; its Hello publisher is kept for the whole run. Its
+    // controller commands wheel torques itself when the scenario flies wheels.
+    let mode =
+        if scn.flight_model().is_ok_and(|f| f.wheels.is_some()) { command_mode::WHEELS } else { command_mode::BODY_TORQUE };
+    let hello = |ipc: &IpcNode, name: &str| -> Result<Option<IpcPublisher<Hello>>, ChildError> {
+        if !external {
+            return Ok(None);
+        }
+        if let Some(got) = &rt {
+            eprintln!("{name}: --realtime: {}", got.text());
+        }
+        let (publisher, _reply) = super::send_hello(ipc, name, mode, IDLE_LIMIT, &|| watch.parent_gone())?;
+        Ok(Some(publisher))
+    };
+    let ready = || {
         if external {
-            if let Some(got) = &rt {
-                eprintln!("{name}: --realtime: {}", got.text());
-            }
-            return super::send_hello(ipc, name).map(Some);
+            return;
         }
         if let Some(got) = &rt {
             println!("{}", super::realtime::report_line(got));
         }
         println!("ready");
         std::io::stdout().flush().ok();
-        Ok(None)
     };
     match role {
         Role::Estimator => {
             let mut node = EstimatorNode::from_scenario(&scn).map_err(|e| ChildError::Build(e.to_string()))?;
             let ipc = IpcNode::new(prefix, "estimator")?;
+            let _hello = hello(&ipc, "estimator")?;
             let mut sub = ipc.subscriber::<SensorSample>("sensors", wait)?;
             let mut pubs = [ipc.publisher::<Estimate>("estimate")?];
-            let _hello = ready(&ipc, "estimator")?;
+            ready();
             Ok(run_node("estimator", &mut sub, &mut pubs, &watch, |m, out| node.handle_into(m, out))?)
         }
         Role::Controller => {
@@ -129,9 +143,10 @@ pub fn run_child(role: Role, prefix: &str, opts: &ChildOptions) -> Result<u64, C
                 node = node.with_pace(Pace::new(&scn, speedup));
             }
             let ipc = IpcNode::new(prefix, "controller")?;
+            let _hello = hello(&ipc, "controller")?;
             let mut sub = ipc.subscriber::<Estimate>("estimate", wait)?;
             let mut pubs = [ipc.publisher::<Command>("command")?];
-            let _hello = ready(&ipc, "controller")?;
+            ready();
             let exit_at = scn.timing.controller_exit_at_tick;
             let nan_at = scn.timing.controller_nan_at_tick;
             Ok(run_node("controller", &mut sub, &mut pubs, &watch, |m, out| {

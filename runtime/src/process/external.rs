@@ -7,12 +7,12 @@
 //! iceoryx2 nodes under the run's prefix (it is not our child, so there is
 //! no exit status to collect). See docs/wire-contract.md.
 
+use super::external_env::{write_env_files, StartupData, ENV_PREFIX};
 use super::external_hello::check_hello;
 use crate::run_error::{NodeOutput, RunError};
-use crate::scenario::Scenario;
-use crate::transport::ipc::{channel, IpcNode, IpcSubscriber};
-use crate::transport::Subscriber;
-use finepoint_msgs::{Command, Estimate, Hello, SensorSample};
+use crate::transport::ipc::{channel, IpcNode, IpcPublisher, IpcSubscriber};
+use crate::transport::{Publisher, Subscriber};
+use finepoint_msgs::{command_mode, Command, Estimate, Hello, HelloReply, SensorSample};
 use iceoryx2::node::NodeView;
 use iceoryx2::prelude::*;
 use std::path::PathBuf;
@@ -21,9 +21,6 @@ use std::time::{Duration, Instant};
 
 /// The default of `--external-timeout-s`.
 pub const DEFAULT_CONNECT_TIMEOUT: Duration = Duration::from_secs(30);
-
-/// The environment variable that carries the run's iceoryx2 prefix.
-pub const ENV_PREFIX: &str = "FINEPOINT_PREFIX";
 
 /// Which nodes run outside the scheduler's control.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,11 +31,23 @@ pub struct ExternalOptions {
     pub timeout: Duration,
     /// The scenario file, for the printed command line.
     pub scenario: Option<PathBuf>,
+    /// What an external controller commands (`--external-command`, one of
+    /// [`command_mode`]; default body torque).
+    pub command: u32,
+    /// `--external-env FILE`: also write the environment there (JSON) and
+    /// beside it with the extension `sh` (a shell file).
+    pub env_file: Option<PathBuf>,
 }
 
 impl Default for ExternalOptions {
     fn default() -> Self {
-        Self { roles: vec![], timeout: DEFAULT_CONNECT_TIMEOUT, scenario: None }
+        Self {
+            roles: vec![],
+            timeout: DEFAULT_CONNECT_TIMEOUT,
+            scenario: None,
+            command: command_mode::BODY_TORQUE,
+            env_file: None,
+        }
     }
 }
 
@@ -58,33 +67,22 @@ pub struct ExternalNode {
     pub pid: u32,
 }
 
-/// The environment an external node needs, `NAME=value`, in print order.
-pub fn environment(prefix: &str, role: &str, scn: &Scenario) -> Result<Vec<(String, String)>, RunError> {
-    let flight = scn.flight_model().map_err(|e| RunError::Build(e.to_string()))?;
-    let q = scn.target.attitude();
-    let j = flight.inertia_b_kg_m2;
-    let list = |v: &[f64]| v.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join(",");
-    Ok(vec![
-        (ENV_PREFIX.into(), prefix.into()),
-        ("FINEPOINT_ROLE".into(), role.into()),
-        ("FINEPOINT_SCHEDULER_PID".into(), std::process::id().to_string()),
-        ("FINEPOINT_PERIOD_S".into(), format!("{:e}", scn.clock.period_s)),
-        ("FINEPOINT_TARGET_Q_RN".into(), list(&[q.w, q.i, q.j, q.k])),
-        ("FINEPOINT_INERTIA_B_KG_M2".into(), list(&[0, 1, 2].map(|r| [j[(r, 0)], j[(r, 1)], j[(r, 2)]]).concat())),
-        ("FINEPOINT_TORQUE_LIMIT_NM".into(), format!("{:e}", flight.torque_limit_nm)),
-    ])
-}
-
-/// Print, on stderr, what each external node needs to connect.
-pub fn announce(prefix: &str, scn: &Scenario, opts: &ExternalOptions) -> Result<(), RunError> {
+/// Print, on stderr, what each external node needs to connect (and write
+/// it to `--external-env FILE` when asked).
+pub fn announce(prefix: &str, startup: &StartupData, opts: &ExternalOptions) -> Result<(), RunError> {
     let scenario = opts.scenario.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "SCENARIO.toml".into());
-    for role in &opts.roles {
-        let env = environment(prefix, role, scn)?;
+    let envs: Vec<(&str, Vec<(String, String)>)> = opts.roles.iter().map(|r| (*r, startup.environment(prefix, r))).collect();
+    for (role, env) in &envs {
         let line = env.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ");
         eprintln!("external {role}: waiting up to {} s for it to connect under prefix {prefix}", opts.timeout.as_secs_f64());
         eprintln!("  environment: {line}");
         eprintln!("  e.g. the Python example: env {line} python3 examples/python/pd_controller.py");
         eprintln!("  or finepoint's own node: finepoint node {role} --external --prefix {prefix} < {scenario}");
+    }
+    if let Some(file) = &opts.env_file {
+        write_env_files(file, &envs)
+            .map_err(|e| RunError::Build(format!("cannot write the external environment to {}: {e}", file.display())))?;
+        eprintln!("  environment written to {} and {}", file.display(), file.with_extension("sh").display());
     }
     // The machine-readable line (one per run), for scripts and tests.
     eprintln!("{ENV_PREFIX}={prefix}");
@@ -120,40 +118,81 @@ fn connected(node: &IpcNode, role: &str) -> Result<bool, RunError> {
     })
 }
 
+/// The scheduler's side of the handshake: the `hello` subscriber, the
+/// `hello_reply` publisher and what an accepted reply carries.
+pub struct Handshake<'a> {
+    /// Receives the nodes' Hellos.
+    pub hello: &'a mut IpcSubscriber<Hello>,
+    /// Answers each Hello.
+    pub reply: &'a mut IpcPublisher<HelloReply>,
+    /// The start-up data of an accepted reply.
+    pub startup: &'a StartupData,
+}
+
+/// How long a refused node is given to leave before its run's files go.
+const REFUSED_GRACE: Duration = Duration::from_secs(1);
+
+/// Whether `pid` is gone: no such process, a zombie, or its iceoryx2 node dead.
+fn node_gone(config: &Config, pid: u32) -> bool {
+    !super::pid_alive(pid) || zombie(pid) || iceoryx_node_alive(config, pid) == Some(false)
+}
+
 /// Wait until every external node of `opts` has said a valid hello and
-/// connected its ports, within `opts.timeout`. A bad hello is refused at
-/// once, naming the channel and what differs; a timeout names the node.
+/// connected its ports, within `opts.timeout`. Every Hello is answered: a
+/// bad one is refused (the node is sent the reason and given
+/// [`REFUSED_GRACE`] to leave before the run ends, naming the channel and
+/// what differs); a good one is accepted with the start-up data. A node
+/// that dies after its Hello is noticed within a receive slice (50 ms
+/// here); a timeout names the node.
 pub fn await_external(
     node: &IpcNode,
-    hello: &mut IpcSubscriber<Hello>,
+    hs: Handshake<'_>,
     opts: &ExternalOptions,
     stop: Option<&AtomicBool>,
 ) -> Result<Vec<ExternalNode>, RunError> {
     let start = Instant::now();
+    let config = node.node().config().clone();
     let mut found: Vec<ExternalNode> = Vec::new();
     loop {
         if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
             return Err(RunError::Interrupted { tick: 0 });
         }
-        if let Some(h) = hello.receive(Duration::from_millis(50))? {
-            let role = match check_hello(&h) {
-                Ok(role) => role,
+        if let Some(h) = hs.hello.receive(Duration::from_millis(50))? {
+            let checked = check_hello(&h, opts.command).and_then(|role| {
+                if !opts.has(role) || found.iter().any(|n| n.role == role) {
+                    let why = if opts.has(role) { "a second one" } else { "this run serves it itself (no --external)" };
+                    return Err((Some(role), format!("role {role}: {why}")));
+                }
+                Ok(role)
+            });
+            match checked {
+                Ok(role) => {
+                    hs.reply.publish(&hs.startup.accepted(h.pid, h.role))?;
+                    found.push(ExternalNode { role, pid: h.pid });
+                }
                 Err((role, message)) => {
+                    let _ = hs.reply.publish(&HelloReply::refused(h.pid, h.role, &message));
+                    let grace = Instant::now();
+                    while !node_gone(&config, h.pid) && grace.elapsed() < REFUSED_GRACE {
+                        std::thread::sleep(Duration::from_millis(10));
+                    }
                     return Err(RunError::Spawn {
                         node: role.unwrap_or("external node"),
-                        message: format!("external process {} refused:\n  {message}", h.pid),
-                    })
+                        message: format!("external process {} refused (it was sent the reason):\n  {message}", h.pid),
+                    });
                 }
-            };
-            if !opts.has(role) || found.iter().any(|n| n.role == role) {
-                let why = if opts.has(role) { "a second one" } else { "this run serves it itself (no --external)" };
-                return Err(RunError::Spawn { node: role, message: format!("external process {} refused: {why}", h.pid) });
             }
-            found.push(ExternalNode { role, pid: h.pid });
+        }
+        if let Some(n) = found.iter().find(|n| node_gone(&config, n.pid)) {
+            return Err(RunError::PeerDied {
+                node: n.role,
+                status: format!("external pid {}: gone after its hello, before its ports connected", n.pid),
+                output: NodeOutput::Elsewhere,
+            });
         }
         let mut ready = found.len() == opts.roles.len();
         for n in &found {
-            ready = ready && connected(node, n.role)? && iceoryx_node_alive(node.node().config(), n.pid) == Some(true);
+            ready = ready && connected(node, n.role)? && iceoryx_node_alive(&config, n.pid) == Some(true);
         }
         if ready {
             for n in &found {
@@ -165,7 +204,7 @@ pub fn await_external(
             let missing = opts.roles.iter().find(|r| !found.iter().any(|n| n.role == **r));
             let (role, what) = match missing {
                 Some(r) => (*r, "said no hello"),
-                None => (found[0].role, "said hello but did not connect its ports"),
+                None => (found[0].role, "was accepted but did not connect its ports"),
             };
             return Err(RunError::Spawn {
                 node: role,
@@ -213,9 +252,7 @@ impl ExternalWatch {
     /// to leave; say which did not (they are not ours to signal).
     pub fn wait_gone(&self, grace: Duration) {
         let start = Instant::now();
-        let gone = |n: &ExternalNode| {
-            !super::pid_alive(n.pid) || zombie(n.pid) || iceoryx_node_alive(&self.config, n.pid) == Some(false)
-        };
+        let gone = |n: &ExternalNode| node_gone(&self.config, n.pid);
         while !self.nodes.iter().all(gone) && start.elapsed() < grace {
             std::thread::sleep(Duration::from_millis(10));
         }

@@ -6,9 +6,10 @@ use serde::{Deserialize, Serialize};
 
 /// First bytes of every log.
 pub const MAGIC: [u8; 8] = *b"FPLOG\0\r\n";
-/// The format version this build writes and reads (5: a trailer ends a
-/// log that was finished; version 4 logs, without one, are refused).
-pub const FORMAT_VERSION: u32 = 5;
+/// The format version this build writes and reads (6: the header names
+/// the wire-contract version of the records, 4, whose type names end in
+/// `::v4`; 5: a trailer ends a log that was finished). Older logs are refused.
+pub const FORMAT_VERSION: u32 = 6;
 
 /// The channel byte of the trailer's frame (never a record's channel).
 pub const TRAILER_CHANNEL: u8 = 0xFF;
@@ -76,6 +77,9 @@ pub struct LogHeader {
     pub transport: String,
     /// "lockstep" or "paced".
     pub mode: String,
+    /// The wire-contract version of the recorded messages
+    /// ([`finepoint_msgs::CONTRACT_VERSION`] when written).
+    pub contract_version: u32,
 }
 
 impl LogHeader {

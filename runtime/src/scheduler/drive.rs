@@ -1,5 +1,6 @@
 //! The scheduler loop, generic over the transport's scheduler-side ports.
 
+use super::allocate::BodyTorqueAllocation;
 use super::misses::Misses;
 use super::numeric::FiniteCheck;
 use super::pending::{arrival_ns, stamp_late_command, Pending};
@@ -113,6 +114,9 @@ pub struct Ports<'a> {
     pub stop: Option<&'a AtomicBool>,
     /// How long a peer may stay silent before the run fails (`[timing] peer_timeout_s`).
     pub peer_timeout: Duration,
+    /// An external controller's body torque to allocate to the wheels
+    /// (`--external-command body_torque` with reaction wheels), else None.
+    pub allocation: Option<&'a BodyTorqueAllocation>,
 }
 
 impl<'a> Ports<'a> {
@@ -150,9 +154,11 @@ pub struct DriveOptions<'a> {
 /// drive with the ticks finished so far handed on; the nodes are sent the
 /// stop message either way.
 pub fn drive(scn: &Scenario, opts: DriveOptions<'_>, ports: Ports<'_>) -> DriveOutcome {
+    let allocation = ports.allocation;
     let (sensors, estimates, commands, mut watch) = ports.split();
     let mut pending = Pending::new(opts.on_tick);
-    let result = drive_ticks(scn, opts.mode, sensors, estimates, commands, &mut watch, &mut pending);
+    let io = Io { sensors, estimates, commands, allocation };
+    let result = drive_ticks(scn, opts.mode, io, &mut watch, &mut pending);
     let flushed = pending.flush();
     let stopped = sensors.publish(&SensorSample::stop());
     let failure = match (result, flushed, stopped) {
@@ -174,16 +180,22 @@ fn blame_silent<S: Subscriber<Estimate> + ?Sized>(e: RunError, estimates: &mut S
     RunError::Silent { peer: if seen { "controller" } else { "estimator" }, seconds, tick }
 }
 
-#[allow(clippy::too_many_arguments)]
+/// The drive's channels, and the allocation of an external body torque.
+struct Io<'a, 'b> {
+    sensors: &'b mut dyn Publisher<SensorSample>,
+    estimates: &'b mut dyn Subscriber<Estimate>,
+    commands: &'b mut dyn Subscriber<Command>,
+    allocation: Option<&'a BodyTorqueAllocation>,
+}
+
 fn drive_ticks(
     scn: &Scenario,
     mode: Mode,
-    sensors: &mut dyn Publisher<SensorSample>,
-    estimates: &mut dyn Subscriber<Estimate>,
-    commands: &mut dyn Subscriber<Command>,
+    io: Io<'_, '_>,
     watch: &mut Watch<'_>,
     pending: &mut Pending<'_>,
 ) -> Result<(), RunError> {
+    let Io { sensors, estimates, commands, allocation } = io;
     let mut plant = PlantSim::new(scn).map_err(|e| RunError::Build(e.to_string()))?;
     let (period_wall_ns, budget_ns) = (mode.wall_period_ns(scn), mode.deadline_budget_ns(scn));
     let t0 = monotonic_ns().saturating_add(period_wall_ns.saturating_mul(2));
@@ -253,6 +265,11 @@ fn drive_ticks(
         timing.estimate_missing = estimate.is_none();
         let estimate = estimate.unwrap_or(Estimate { tick: k, t_ns: sample.t_ns, ..Default::default() });
         finite.check(&estimate, "estimate", k)?;
+        let mut command = command;
+        if let Some(a) = allocation.filter(|_| !timing.missed) {
+            a.apply(&sample, &estimate, &mut command);
+            held = ActuatorCommand::from_command(&command);
+        }
         let switch_steps = match (scn.timing.apply_command, mode) {
             (ApplyCommand::AtArrival, Mode::Paced { speedup }) if !timing.missed => {
                 let late_s = (timing.command_received_mono_ns - timing.release_mono_ns) as f64 * 1e-9 * speedup;

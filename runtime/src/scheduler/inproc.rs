@@ -69,6 +69,7 @@ fn inproc_nodes<R>(
             liveness: &mut alive,
             stop,
             peer_timeout: scn.timing.peer_timeout(),
+            allocation: None,
         };
         let result = f(ports);
         drop(sensors_tx);

@@ -1,15 +1,16 @@
 //! A run over iceoryx2: the scheduler in this process, the estimator and the
 //! controller as child processes, each run under its own prefix.
 
-use super::{drive, DriveOptions, DriveOutcome, Mode, Ports, RunError, TickRecord};
+use super::{drive, BodyTorqueAllocation, DriveOptions, DriveOutcome, Mode, Ports, RunError, TickRecord};
 use crate::nodes::Ticked;
 use crate::process::{
-    announce, await_external, unique_prefix, ChildNode, ChildSet, ExternalOptions, ExternalWatch, PrefixGuard, SHUTDOWN_GRACE,
+    announce, await_external, unique_prefix, ChildNode, ChildSet, ExternalOptions, ExternalWatch, Handshake, PrefixGuard,
+    StartupData, SHUTDOWN_GRACE,
 };
 use crate::scenario::Scenario;
 use crate::transport::ipc::{channel, IpcNode, IpcPublisher, WaitStrategy};
 use crate::transport::Publisher;
-use finepoint_msgs::{Command, Estimate, Hello, SensorSample};
+use finepoint_msgs::{command_mode, Command, Estimate, Hello, HelloReply, SensorSample};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -117,6 +118,11 @@ fn ipc_nodes<R>(
         crate::process::pin_current_thread(s).map_err(RunError::Build)?;
     }
     let stop = opts.stop.as_deref();
+    // An external controller's body torque, allocated here to the wheels.
+    let allocation = match opts.external.has("controller") && opts.external.command == command_mode::BODY_TORQUE {
+        true => BodyTorqueAllocation::new(scn)?,
+        false => None,
+    };
     let result = {
         let node = IpcNode::new(&prefix, "scheduler")?;
         let mut sensors = node.publisher::<SensorSample>("sensors")?;
@@ -127,7 +133,11 @@ fn ipc_nodes<R>(
         let mut commands = node.subscriber::<Command>("command", opts.wait)?;
         let mut hello = match opts.external.roles.is_empty() {
             true => None,
-            false => Some(node.subscriber::<Hello>(channel::HELLO, WaitStrategy::Block)?),
+            false => Some((
+                node.subscriber::<Hello>(channel::HELLO, WaitStrategy::Block)?,
+                node.publisher::<HelloReply>(channel::HELLO_REPLY)?,
+                StartupData::new(scn, opts.external.command)?,
+            )),
         };
         let mut children = ChildSet::default();
         for (i, name) in ["estimator", "controller"].into_iter().enumerate().filter(|(_, n)| !opts.external.has(n)) {
@@ -147,10 +157,14 @@ fn ipc_nodes<R>(
                 }
             }
         }
-        if hello.is_some() {
-            announce(&prefix, scn, &opts.external)?;
+        if let Some((_, _, startup)) = &hello {
+            if let Err(e) = announce(&prefix, startup, &opts.external) {
+                stop_children(&mut sensors, &mut estimate_stop, &mut children);
+                return Err(e);
+            }
         }
-        let external = match hello.as_mut().map(|h| await_external(&node, h, &opts.external, stop)) {
+        let handshake = hello.as_mut().map(|(hello, reply, startup)| Handshake { hello, reply, startup });
+        let external = match handshake.map(|hs| await_external(&node, hs, &opts.external, stop)) {
             None => ExternalWatch::new(&node, vec![]),
             Some(Ok(nodes)) => ExternalWatch::new(&node, nodes),
             Some(Err(e)) => {
@@ -169,6 +183,7 @@ fn ipc_nodes<R>(
             liveness: &mut alive,
             stop,
             peer_timeout: scn.timing.peer_timeout(),
+            allocation: allocation.as_ref(),
         };
         let result = f(ports);
         let died = children.check_alive().and_then(|_| external.check_alive()).err();

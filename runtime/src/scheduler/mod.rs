@@ -5,6 +5,7 @@
 //! counted and the plant holds the last applied command — what was applied
 //! is recorded either way.
 
+mod allocate;
 mod clock;
 mod drive;
 mod inproc;
@@ -14,6 +15,7 @@ mod numeric;
 mod pending;
 mod receive;
 
+pub use allocate::BodyTorqueAllocation;
 pub use clock::{bare_release_jitter_ns, sleep_until_mono_ns, STOP_CHECK};
 pub use drive::{drive, DriveOptions, DriveOutcome, Mode, Ports, TickRecord, TickTiming};
 pub use inproc::{run_inproc, with_inproc_nodes};

@@ -46,6 +46,8 @@ pub mod channel {
     pub const COMMAND: &str = "command";
     /// Hello, an external node → scheduler (the handshake).
     pub const HELLO: &str = "hello";
+    /// HelloReply, scheduler → an external node (the handshake's answer).
+    pub const HELLO_REPLY: &str = "hello_reply";
 }
 
 /// The settings every pub/sub service of a run is created with.

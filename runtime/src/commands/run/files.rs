@@ -39,6 +39,7 @@ fn log_header(scn: &Scenario, transport: &str, mode: Mode) -> Result<LogHeader, 
             Mode::Lockstep => "lockstep".into(),
             Mode::Paced { speedup } => format!("paced x{speedup}"),
         },
+        contract_version: finepoint_msgs::CONTRACT_VERSION,
     })
 }
 

@@ -25,6 +25,7 @@ environment gives (axes, rotor inertia, torque limit, friction law).
 import math
 import os
 import sys
+import time
 
 import iceoryx2 as iox2
 
@@ -172,6 +173,10 @@ def main():
     except fw.Refused as why:
         print(f"pd_controller: refused by the scheduler: {why}", file=sys.stderr)
         return 1
+    print(f"pd_controller: accepted (pid {os.getpid()}, {mode_name})", file=sys.stderr, flush=True)
+    if os.environ.get("FINEPOINT_EXAMPLE_BREAK") == "stall-after-hello":
+        while True:  # for tests: accepted, then never connects (killed by the test)
+            time.sleep(1.0)
     if reply.torque_limit_nm != law.tau_max:
         print(f"pd_controller: the reply's torque limit {reply.torque_limit_nm} differs from the environment's", file=sys.stderr)
 

@@ -72,17 +72,18 @@ pub struct ExternalNode {
 pub fn announce(prefix: &str, startup: &StartupData, opts: &ExternalOptions) -> Result<(), RunError> {
     let scenario = opts.scenario.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "SCENARIO.toml".into());
     let envs: Vec<(&str, Vec<(String, String)>)> = opts.roles.iter().map(|r| (*r, startup.environment(prefix, r))).collect();
+    // The files first: whoever reads the lines below finds them written.
+    if let Some(file) = &opts.env_file {
+        write_env_files(file, &envs)
+            .map_err(|e| RunError::Build(format!("cannot write the external environment to {}: {e}", file.display())))?;
+        eprintln!("external environment written to {} and {}", file.display(), file.with_extension("sh").display());
+    }
     for (role, env) in &envs {
         let line = env.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ");
         eprintln!("external {role}: waiting up to {} s for it to connect under prefix {prefix}", opts.timeout.as_secs_f64());
         eprintln!("  environment: {line}");
         eprintln!("  e.g. the Python example: env {line} python3 examples/python/pd_controller.py");
         eprintln!("  or finepoint's own node: finepoint node {role} --external --prefix {prefix} < {scenario}");
-    }
-    if let Some(file) = &opts.env_file {
-        write_env_files(file, &envs)
-            .map_err(|e| RunError::Build(format!("cannot write the external environment to {}: {e}", file.display())))?;
-        eprintln!("  environment written to {} and {}", file.display(), file.with_extension("sh").display());
     }
     // The machine-readable line (one per run), for scripts and tests.
     eprintln!("{ENV_PREFIX}={prefix}");

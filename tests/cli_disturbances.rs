@@ -38,7 +38,7 @@ fn twenty_trials_spectrum_shape_and_repeatability() {
     assert!(s["band_fraction_0p1_to_10_mhz"].as_f64().unwrap() >= 0.9);
     let gg = s["peak_by_source"]["gravity_gradient"]["frequency_hz"].as_f64().unwrap() / f_orb;
     assert!((gg - 2.0).abs() < 0.1, "gravity-gradient peak at {gg} f_orb");
-    // The envelope's peak is on f_orb or 2 f_orb, ±5 % (see README).
+    // The envelope's peak is on f_orb or 2 f_orb, ±5 % (see docs/disturbance-spectrum.md).
     let h = s["peak_frequency_hz"].as_f64().unwrap() / f_orb;
     assert!((h - 1.0).abs() <= 0.05 || (h - 2.0).abs() <= 0.1, "peak at {h} f_orb");
     assert_eq!(s["study_check"]["passed"], true, "{s}");

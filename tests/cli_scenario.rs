@@ -32,10 +32,10 @@ fn defaults_run_as_a_scenario_and_resolve_shows_every_key() {
 }
 
 #[test]
-fn readme_maps_every_section_to_its_type_and_help_names_every_status() {
-    let readme = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    let start = readme.find("<!-- sections -->").expect("README has the section table");
-    let rows: Vec<(String, String)> = readme[start..]
+fn the_guide_maps_every_section_to_its_type_and_help_names_every_status() {
+    let page = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios.md")).unwrap();
+    let start = page.find("<!-- sections -->").expect("docs/scenarios.md has the section table");
+    let rows: Vec<(String, String)> = page[start..]
         .lines()
         .skip(3)
         .take_while(|l| l.starts_with('|'))

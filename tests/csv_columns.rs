@@ -1,7 +1,7 @@
 //! Every CSV column finepoint writes (run's trajectory.csv, `log --csv`,
 //! `disturbances`, campaign summary.csv, `bench mpc`, the `sensing` sweeps,
 //! a paced run's misses.csv)
-//! is documented in the README (unit and meaning), checked against the
+//! is documented in docs/csv-columns.md (unit and meaning), checked against the
 //! headers actually written.
 
 mod columns;

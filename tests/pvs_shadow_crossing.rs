@@ -6,7 +6,7 @@
 //! 0.0275″, 19.9× the sensing error). With the gate's disturbance-jump
 //! hypothesis the samples are fused and the trial points at ≈ 1.5× the
 //! sensing error with no rejection — the level's floor of today's loop
-//! (README, "What the sweep shows").
+//! (docs/pointing-vs-sensing.md).
 //!
 //! Trial 120 (five trials per level, 5.4e-2″): a 353 km perigee, where the
 //! drag torque (≈ 3e-7 N·m) turns its rate by ≈ 5e-10 N·m/s within seconds

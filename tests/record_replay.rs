@@ -121,7 +121,7 @@ fn damaged_logs_are_rejected_clearly() {
 #[test]
 fn golden_log_replays_bit_for_bit() {
     // tests/golden/paper-demo-60.fplog was recorded from paper-demo-60.toml;
-    // README explains how to re-record it when behaviour is meant to change.
+    // docs/record-replay.md explains how to re-record it when behaviour is meant to change.
     for transport in ["inproc", "ipc"] {
         let o = finepoint(&["replay", "tests/golden/paper-demo-60.fplog", "--full", "--transport", transport]);
         assert!(o.status.success(), "golden replay over {transport} differs:\n{}", text(&o));

@@ -1,5 +1,5 @@
 //! A wheel run's outputs: trajectory.csv has the wheel columns (each
-//! documented in the README, in order, after the ideal run's), the run
+//! documented in docs/csv-columns.md, in order, after the ideal run's), the run
 //! writes wheels.svg, summary.json has the `wheels` object — and an ideal
 //! run has none of them. The counters count what happened: a scripted
 //! command that drives a wheel through zero at its torque limit, and back,

@@ -265,7 +265,7 @@ fn the_checker_sees_what_it_should() {
     assert_eq!(a, ["a", "same", "same-1"].iter().map(|s| s.to_string()).collect());
     assert_eq!(targets("see [x](a.md#b) and ![i](figures/f.svg \"t\")"), ["a.md#b", "figures/f.svg"]);
     assert_eq!(targets("[ref]: other.md#top"), ["other.md#top"]);
-    assert_eq!(prose("a `[x](gone.md)` b\n```\n[y](gone.md)\n```")[0].contains("gone"), false);
+    assert!(!prose("a `[x](gone.md)` b\n```\n[y](gone.md)\n```").iter().any(|l| l.contains("gone")));
     assert_eq!(normalise(Path::new("docs/../README.md")), Some(PathBuf::from("README.md")));
     assert_eq!(normalise(Path::new("docs/../../shared/DESIGN.md")), None);
 }

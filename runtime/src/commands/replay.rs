@@ -66,7 +66,7 @@ pub fn run_replay(
 }
 
 /// What a user needs after a difference: how much differs, by how much,
-/// and what that suggests (README "When replay differs").
+/// and what that suggests (docs/record-replay.md, "When replay differs").
 pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
     let extreme = |kind: &str, e: &Option<Extreme>| match e {
         Some(e) => format!(
@@ -89,7 +89,7 @@ pub fn difference_text(s: &DiffSummary, ticks: u64) -> String {
     } else {
         "  integer fields differ or a relative difference exceeds 1e-9: this looks like a change of behaviour\n"
     });
-    out.push_str("  see README \"When replay differs\" (re-record deliberately with `run … --record`)\n");
+    out.push_str("  see docs/record-replay.md, \"When replay differs\" (re-record deliberately with `run … --record`)\n");
     out
 }
 

@@ -28,8 +28,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 pub struct DisturbanceInputs {
     /// Geocentric position, ECI, m.
     pub r_eci_m: Vector3<f64>,
-    /// Unit vector from Earth's centre to the spacecraft, body frame.
-    pub nadir_to_sc_b: Vector3<f64>,
+    /// Local zenith (the unit vector from Earth's centre to the spacecraft), body frame.
+    pub zenith_b: Vector3<f64>,
     /// Velocity relative to the co-rotating atmosphere, body frame, m/s.
     pub v_rel_b_m_s: Vector3<f64>,
     /// Atmospheric density, kg/m³.
@@ -58,7 +58,7 @@ impl DisturbanceInputs {
         let to_sun = r_sun - r;
         Self {
             r_eci_m: r,
-            nadir_to_sc_b: inertial_to_body(q_bn, &r.normalize()),
+            zenith_b: inertial_to_body(q_bn, &r.normalize()),
             v_rel_b_m_s: inertial_to_body(q_bn, &v_rel_n),
             density_kg_m3: atm.density_kg_m3(&r, &r_sun),
             sun_b: inertial_to_body(q_bn, &to_sun.normalize()),
@@ -89,7 +89,7 @@ impl DisturbanceTorques {
 /// Every disturbance torque on `sc` for the environment `inp`.
 pub fn total_torque_b_nm(sc: &Spacecraft, inp: &DisturbanceInputs) -> DisturbanceTorques {
     DisturbanceTorques {
-        gravity_gradient_b_nm: gravity_gradient_torque_b_nm(&sc.inertia_b_kg_m2, &inp.nadir_to_sc_b, inp.r_eci_m.norm()),
+        gravity_gradient_b_nm: gravity_gradient_torque_b_nm(&sc.inertia_b_kg_m2, &inp.zenith_b, inp.r_eci_m.norm()),
         drag_b_nm: drag_torque_b_nm(sc, inp.density_kg_m3, &inp.v_rel_b_m_s),
         solar_b_nm: solar_torque_b_nm(sc, &inp.sun_b, inp.shadow * inp.solar_pressure_n_m2),
     }

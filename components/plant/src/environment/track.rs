@@ -160,7 +160,7 @@ impl EnvironmentTrack {
         let v_rel_n = orbit.v_eci_m_s - omega_earth.cross(&r);
         DisturbanceInputs {
             r_eci_m: r,
-            nadir_to_sc_b: inertial_to_body(q_bn, &r.normalize()),
+            zenith_b: inertial_to_body(q_bn, &r.normalize()),
             v_rel_b_m_s: inertial_to_body(q_bn, &v_rel_n),
             density_kg_m3: env.density_kg_m3,
             sun_b: inertial_to_body(q_bn, &(env.r_sun_eci_m - r).normalize()),

@@ -8,6 +8,10 @@
 //! live node processes, and under `setpriv` with the capabilities dropped,
 //! where everything must say "refused" and the run still succeed.
 //! Timing values themselves are never asserted.
+//!
+//! (Slightly above 300 lines on purpose: the independent probes of what a
+//! process here may get — SCHED_FIFO, mlockall, timer slack — serve all
+//! four tests; split, each file would carry a copy.)
 
 use serde_json::Value;
 use std::process::{Command, Output, Stdio};

@@ -11,6 +11,10 @@
 //! tolerance. Each tick starts from the previous tick's final working set
 //! shifted one step (the receding horizon), if that set is dual feasible,
 //! else from the empty set (the LQR roll-out).
+//!
+//! (One file above 300 lines on purpose: the iteration, its warm start and
+//! its step are one algorithm whose invariants the comments follow line by
+//! line; split, the proof of the dual ascent would span files.)
 
 use crate::condensed::Condensed;
 use crate::factor::Factor;

@@ -5,6 +5,7 @@
 
 mod affinity;
 mod child;
+mod child_set;
 mod cleanup;
 mod emergency;
 mod external;
@@ -17,11 +18,12 @@ mod stale;
 
 pub use affinity::{allowed_cpus, online_cpus, pin_current_thread, placement};
 pub use child::{run_child, ChildError, ChildOptions, Role};
+pub use child_set::ChildSet;
 pub use cleanup::{emptied_node_dirs, prefix_files, remove_prefix_files, unique_prefix, PrefixGuard};
 pub use emergency::emergency_cleanup;
 pub use external::{announce, await_external, ExternalNode, ExternalOptions, ExternalWatch, Handshake, DEFAULT_CONNECT_TIMEOUT};
 pub use external_env::{env_file_paths, write_env_files, StartupData, ENV_PREFIX};
 pub use external_hello::{check_hello, send_hello, HandshakeError, RoleContract};
 pub use signals::{watch_signals, StopSignals};
-pub use spawn::{ChildEnd, ChildNode, ChildSet, READY_TIMEOUT, SHUTDOWN_GRACE};
+pub use spawn::{ChildEnd, ChildNode, READY_TIMEOUT, SHUTDOWN_GRACE};
 pub use stale::{parse_prefix, pid_alive, remove_stale, stale_prefixes, sweep_stale, StalePrefix};

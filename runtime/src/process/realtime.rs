@@ -20,6 +20,10 @@
 //! let got = finepoint_runtime::process::realtime::apply(true);
 //! println!("timer slack {} ns, SCHED_FIFO {:?}", got.timer_slack_ns, got.sched_fifo.status);
 //! ```
+//!
+//! (Slightly above 300 lines on purpose: each request sits beside the
+//! read-back that checks it, so what is claimed and what is verified cannot
+//! drift apart.)
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

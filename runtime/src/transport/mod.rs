@@ -15,6 +15,7 @@
 
 pub mod inproc;
 pub mod ipc;
+mod ipc_services;
 
 use std::time::Duration;
 

@@ -19,15 +19,9 @@ fn python() -> Option<String> {
     support::python_with("FINEPOINT_PYTHON", "iceoryx2", "tests/external_handshake.rs", "`pip install iceoryx2==0.10.0`")
 }
 
+/// The example controller with the printed environment plus `extra`.
 fn start_example(py: &str, env: &[(String, String)], extra: &[(&str, &str)]) -> Child {
-    Command::new(py)
-        .arg(root().join("examples/python/pd_controller.py"))
-        .envs(env.iter().map(|(k, v)| (k.as_str(), v.as_str())))
-        .envs(extra.iter().copied())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("python starts")
+    start_python(py, "pd_controller.py", env, extra)
 }
 
 #[test]

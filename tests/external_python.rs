@@ -11,7 +11,7 @@
 mod external_common;
 mod support;
 use external_common::*;
-use std::process::{Child, Command, Stdio};
+use std::process::Child;
 use std::time::Duration;
 
 /// A Python interpreter that can `import iceoryx2`, or None (SKIPPED).
@@ -19,16 +19,9 @@ fn python() -> Option<String> {
     support::python_with("FINEPOINT_PYTHON", "iceoryx2", "tests/external_python.rs", "`pip install iceoryx2==0.10.0`")
 }
 
-/// Start the example with the environment the scheduler printed, plus `extra`.
+/// The example controller with the printed environment plus `extra`.
 fn start_example(py: &str, env: &[(String, String)], extra: &[(&str, &str)]) -> Child {
-    Command::new(py)
-        .arg(root().join("examples/python/pd_controller.py"))
-        .envs(env.iter().map(|(k, v)| (k.as_str(), v.as_str())))
-        .envs(extra.iter().copied())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("python starts")
+    start_python(py, "pd_controller.py", env, extra)
 }
 
 #[test]

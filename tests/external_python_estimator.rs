@@ -14,7 +14,6 @@
 mod external_common;
 mod support;
 use external_common::*;
-use std::process::{Command, Stdio};
 use std::time::Duration;
 
 #[test]
@@ -27,13 +26,7 @@ fn the_python_estimator_closes_the_paper_demo_loop() {
     let out = dir.path().join("out");
     let mut run = Run::start(&["run", "configs/paper-demo.toml", "--external", "estimator", "--out", out.to_str().unwrap()]);
     let env = run.environment("estimator");
-    let node = Command::new(&py)
-        .arg(root().join("examples/python/gyro_estimator.py"))
-        .envs(env.iter().map(|(k, v)| (k.as_str(), v.as_str())))
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let node = start_python(&py, "gyro_estimator.py", &env, &[]);
     let py_pid = node.id();
     let pid = run.pid();
     let (status, _, err) = run.finish(Duration::from_secs(300));

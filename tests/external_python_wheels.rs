@@ -13,7 +13,6 @@
 mod external_common;
 mod support;
 use external_common::*;
-use std::process::{Command, Stdio};
 use std::time::Duration;
 
 fn python() -> Option<String> {
@@ -30,13 +29,7 @@ fn wheels_run(extra: &[&str]) -> Option<serde_json::Value> {
     args.extend_from_slice(extra);
     let mut run = Run::start(&args);
     let env = run.environment("controller");
-    let example = Command::new(&py)
-        .arg(root().join("examples/python/pd_controller.py"))
-        .envs(env.iter().map(|(k, v)| (k.as_str(), v.as_str())))
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let example = start_python(&py, "pd_controller.py", &env, &[]);
     let pid = run.pid();
     let (status, _, err) = run.finish(Duration::from_secs(600));
     let (py_status, py_err) = wait_child(example, Duration::from_secs(10));

@@ -10,11 +10,10 @@
 //! generator, every key of the key reference
 //! (`finepoint_runtime::scenario::reference::KEYS`) must be on the page.
 
+mod generated_doc;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-const BEGIN: &str = "<!-- BEGIN GENERATED keys -->\n";
-const END: &str = "<!-- END GENERATED keys -->";
 
 fn page_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenario-keys.md")
@@ -80,26 +79,7 @@ fn render(defaults: &str) -> String {
 
 #[test]
 fn the_page_is_what_defaults_prints() {
-    let path = page_path();
-    let page = std::fs::read_to_string(&path).expect("docs/scenario-keys.md exists");
-    let b = page.find(BEGIN).expect("docs/scenario-keys.md has the BEGIN GENERATED keys marker") + BEGIN.len();
-    let e = page[b..].find(END).expect("docs/scenario-keys.md has the END GENERATED keys marker") + b;
-    let mut fresh = page.clone();
-    fresh.replace_range(b..e, &render(&defaults()));
-    if std::env::var_os("FINEPOINT_BLESS").is_some() {
-        std::fs::write(&path, &fresh).unwrap();
-        return;
-    }
-    if fresh != page {
-        let line =
-            page.lines().zip(fresh.lines()).position(|(a, b)| a != b).unwrap_or(page.lines().count().min(fresh.lines().count()));
-        panic!(
-            "docs/scenario-keys.md differs from `finepoint scenario --defaults` at line {}:\n  page:    {:?}\n  program: {:?}\nrun `FINEPOINT_BLESS=1 cargo test --release --test scenario_keys_page` and review the diff",
-            line + 1,
-            page.lines().nth(line).unwrap_or(""),
-            fresh.lines().nth(line).unwrap_or("")
-        );
-    }
+    generated_doc::check_page(&page_path(), &[("keys", render(&defaults()))], "scenario_keys_page");
 }
 
 #[test]

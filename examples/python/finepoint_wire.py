@@ -9,6 +9,7 @@ reorders or retypes a field is refused at the handshake by name.
 
 import ctypes
 import os
+import sys
 
 import iceoryx2 as iox2
 
@@ -315,6 +316,61 @@ def handshake(node, role, input_cls, output_cls, command_mode=COMMAND_NONE, time
         if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
             raise SystemExit("the scheduler is gone before it answered this node's hello")
     raise SystemExit(f"no reply to this node's hello within {timeout_s} s")
+
+
+def serve(name, node, role_channels, input_cls, output_cls, answer, scheduler_pid=0, idle_limit_s=60.0):
+    """The node loop of an accepted node, after its handshake: open the
+    input channel (subscriber + listener) and the output channel (publisher
+    + notifier), then per input sample call `answer(inp, out, rx_ns)` with a
+    copy of the input and the zeroed, loaned output sample (written in place
+    in shared memory), stamp and send it. On the stop tick it forwards the
+    stop and returns 0; it returns 1 when no input came for `idle_limit_s`,
+    and leaves at once (os._exit: its files are gone) when the scheduler's
+    process is."""
+    in_channel, out_channel = role_channels
+    in_pubsub, in_event = open_channel(node, in_channel, input_cls)
+    out_pubsub, out_event = open_channel(node, out_channel, output_cls)
+    subscriber = in_pubsub.subscriber_builder().create()
+    listener = in_event.listener_builder().create()
+    publisher = out_pubsub.publisher_builder().create()
+    notifier = out_event.notifier_builder().create()
+
+    def publish(fill):
+        loaned = publisher.loan_uninit()
+        out = loaned.payload().contents
+        zero(out)
+        fill(out)
+        out.publish_mono_ns = monotonic_ns()
+        loaned.assume_init().send()
+        notifier.notify()
+
+    handled, idle_s = 0, 0.0
+    while True:
+        wait(listener, iox2.Duration.from_millis(100))
+        got = False
+        while True:
+            sample = subscriber.receive()
+            if sample is None:
+                break
+            got = True
+            rx_ns = monotonic_ns()
+            inp = input_cls.from_buffer_copy(sample.payload().contents)
+            sample.delete()
+            if inp.tick == STOP_TICK:
+                publish(lambda out: setattr(out, "tick", STOP_TICK))
+                print(f"{name}: stop after {handled} ticks", file=sys.stderr)
+                return 0
+            publish(lambda out, inp=inp, rx_ns=rx_ns: answer(inp, out, rx_ns))
+            handled += 1
+        idle_s = 0.0 if got else idle_s + 0.1
+        if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
+            print(f"{name}: the scheduler is gone (did it refuse this node? see its message)", file=sys.stderr)
+            # Its prefix, with our ports' files, is already removed: skip the
+            # iceoryx2 destructors, which would only complain about that.
+            os._exit(1)
+        if idle_s > idle_limit_s:
+            print(f"{name}: no input for {idle_limit_s} s", file=sys.stderr)
+            return 1
 
 
 def zero(struct):

@@ -24,14 +24,11 @@ import math
 import os
 import sys
 
-import iceoryx2 as iox2
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import finepoint_wire as fw  # noqa: E402
 from pd_controller import attitude_error_rad, env_floats, quat_mul  # noqa: E402
 
-IDLE_LIMIT_S = 60.0
-SLICE = iox2.Duration.from_millis(100)
 ARCSEC = math.pi / 180.0 / 3600.0
 
 
@@ -127,54 +124,13 @@ def main():
     except fw.Refused as why:
         print(f"gyro_estimator: refused by the scheduler: {why}", file=sys.stderr)
         return 1
-    sen_pubsub, sen_event = fw.open_channel(node, "sensors", fw.SensorSample)
-    est_pubsub, est_event = fw.open_channel(node, "estimate", fw.Estimate)
-    subscriber = sen_pubsub.subscriber_builder().create()
-    listener = sen_event.listener_builder().create()
-    publisher = est_pubsub.publisher_builder().create()
-    notifier = est_event.notifier_builder().create()
 
-    def publish(fill):
-        out = publisher.loan_uninit()
-        e = out.payload().contents  # written in place in shared memory
-        fw.zero(e)
-        fill(e)
-        e.publish_mono_ns = fw.monotonic_ns()
-        out.assume_init().send()
-        notifier.notify()
+    def answer(s, e, rx_ns):
+        e.tick, e.t_ns, e.received_mono_ns = s.tick, s.t_ns, rx_ns
+        filt.step(s, e)
+        e.compute_ns = fw.monotonic_ns() - rx_ns
 
-    handled, idle_s = 0, 0.0
-    while True:
-        fw.wait(listener, SLICE)
-        got = False
-        while True:
-            sample = subscriber.receive()
-            if sample is None:
-                break
-            got = True
-            rx_ns = fw.monotonic_ns()
-            s = fw.SensorSample.from_buffer_copy(sample.payload().contents)
-            sample.delete()
-            if s.tick == fw.STOP_TICK:
-                publish(lambda e: setattr(e, "tick", fw.STOP_TICK))
-                print(f"gyro_estimator: stop after {handled} ticks", file=sys.stderr)
-                return 0
-
-            def fill(e, s=s, rx_ns=rx_ns):
-                e.tick, e.t_ns, e.received_mono_ns = s.tick, s.t_ns, rx_ns
-                filt.step(s, e)
-                e.compute_ns = fw.monotonic_ns() - rx_ns
-
-            publish(fill)
-            handled += 1
-        idle_s = 0.0 if got else idle_s + 0.1
-        if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
-            print("gyro_estimator: the scheduler is gone", file=sys.stderr)
-            os._exit(1)
-        if idle_s > IDLE_LIMIT_S:
-            print(f"gyro_estimator: no sensor sample for {IDLE_LIMIT_S} s", file=sys.stderr)
-            return 1
-
+    return fw.serve("gyro_estimator", node, ("sensors", "estimate"), fw.SensorSample, fw.Estimate, answer, scheduler_pid)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -27,13 +27,10 @@ import os
 import sys
 import time
 
-import iceoryx2 as iox2
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import finepoint_wire as fw  # noqa: E402
 
-IDLE_LIMIT_S = 60.0
-SLICE = iox2.Duration.from_millis(100)
 
 
 def env_floats(name, n):
@@ -180,66 +177,23 @@ def main():
     if reply.torque_limit_nm != law.tau_max:
         print(f"pd_controller: the reply's torque limit {reply.torque_limit_nm} differs from the environment's", file=sys.stderr)
 
-    # 2. Open the data ports; the run starts once they are connected.
-    est_pubsub, est_event = fw.open_channel(node, "estimate", fw.Estimate)
-    cmd_pubsub, cmd_event = fw.open_channel(node, "command", fw.Command)
-    subscriber = est_pubsub.subscriber_builder().create()
-    listener = est_event.listener_builder().create()
-    publisher = cmd_pubsub.publisher_builder().create()
-    notifier = cmd_event.notifier_builder().create()
+    # 2. Open the data ports (the run starts once they are connected) and
+    #    answer every Estimate with a Command, written in place.
+    def answer(e, c, rx_ns):
+        c.tick, c.t_ns, c.received_mono_ns = e.tick, e.t_ns, rx_ns
+        if e.valid == 0:
+            c.status = fw.STATUS_NO_ESTIMATE
+        else:
+            t0 = fw.monotonic_ns()
+            u = law.torque(e)
+            c.torque_b_nm[:] = u
+            if wheels is not None and e.wheel_count > 0:
+                wheels.command(u, e, c)
+            c.solve_ns = fw.monotonic_ns() - t0
+            c.status = fw.STATUS_LQR  # a fixed law, no QP
+        c.compute_ns = fw.monotonic_ns() - rx_ns
 
-    def publish(fill):
-        s = publisher.loan_uninit()
-        cmd = s.payload().contents  # the loaned shared-memory sample, written in place
-        fw.zero(cmd)
-        fill(cmd)
-        cmd.publish_mono_ns = fw.monotonic_ns()
-        s.assume_init().send()
-        notifier.notify()
-
-    handled, idle_s = 0, 0.0
-    while True:
-        fw.wait(listener, SLICE)
-        got = False
-        while True:
-            s = subscriber.receive()
-            if s is None:
-                break
-            got = True
-            rx_ns = fw.monotonic_ns()
-            e = fw.Estimate.from_buffer_copy(s.payload().contents)
-            s.delete()
-            if e.tick == fw.STOP_TICK:
-                publish(lambda c: setattr(c, "tick", fw.STOP_TICK))
-                print(f"pd_controller: stop after {handled} ticks", file=sys.stderr)
-                return 0
-
-            def fill(c, e=e, rx_ns=rx_ns):
-                c.tick, c.t_ns, c.received_mono_ns = e.tick, e.t_ns, rx_ns
-                if e.valid == 0:
-                    c.status = fw.STATUS_NO_ESTIMATE
-                else:
-                    t0 = fw.monotonic_ns()
-                    u = law.torque(e)
-                    c.torque_b_nm[:] = u
-                    if wheels is not None and e.wheel_count > 0:
-                        wheels.command(u, e, c)
-                    c.solve_ns = fw.monotonic_ns() - t0
-                    c.status = fw.STATUS_LQR  # a fixed law, no QP
-                c.compute_ns = fw.monotonic_ns() - rx_ns
-
-            publish(fill)
-            handled += 1
-        idle_s = 0.0 if got else idle_s + 0.1
-        if scheduler_pid and not os.path.exists(f"/proc/{scheduler_pid}"):
-            print("pd_controller: the scheduler is gone (did it refuse this node? see its message)", file=sys.stderr)
-            # Its prefix, with our ports' files, is already removed: skip the
-            # iceoryx2 destructors, which would only complain about that.
-            os._exit(1)
-        if idle_s > IDLE_LIMIT_S:
-            print(f"pd_controller: no estimate for {IDLE_LIMIT_S} s", file=sys.stderr)
-            return 1
-
+    return fw.serve("pd_controller", node, ("estimate", "command"), fw.Estimate, fw.Command, answer, scheduler_pid)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -119,6 +119,19 @@ pub fn env_value<'a>(env: &'a [(String, String)], name: &str) -> &'a str {
     &env.iter().find(|(k, _)| k == name).unwrap_or_else(|| panic!("{name} not printed")).1
 }
 
+/// Start `examples/python/SCRIPT` with interpreter `py`, the environment
+/// the scheduler printed and `extra` variables; stderr piped, stdout dropped.
+pub fn start_python(py: &str, script: &str, env: &[(String, String)], extra: &[(&str, &str)]) -> Child {
+    Command::new(py)
+        .arg(root().join("examples/python").join(script))
+        .envs(env.iter().map(|(k, v)| (k.as_str(), v.as_str())))
+        .envs(extra.iter().copied())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("python starts")
+}
+
 /// Wait for `child` within `limit`; its status and stderr.
 pub fn wait_child(mut child: Child, limit: Duration) -> (ExitStatus, String) {
     let start = Instant::now();

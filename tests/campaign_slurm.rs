@@ -3,9 +3,12 @@
 //! slurmctld and slurmd on free ports, state and spool in a temporary
 //! directory — DESIGN.md's recipe), submits a small campaign as a 2-task
 //! array with `configs/cluster/slurm-campaign.sbatch`, polls `squeue`,
-//! reads the task states from `scontrol show job`, merges the two shard
-//! outputs and compares them with the unsharded run: `summary.json`
-//! identical apart from `throughput`, `trials.jsonl` line for line. Teardown
+//! reads the task states from `scontrol show job`; then resubmits task 1
+//! alone (`--array=1`, as after a failed task: it must run shard 1/2, not
+//! 1/1), submits `configs/cluster/slurm-merge.sbatch` with
+//! `--dependency=afterok:` on it, and compares the merged outputs with the
+//! unsharded run: `summary.json` identical apart from `throughput`,
+//! `trials.jsonl` line for line. Teardown
 //! cancels the job, waits for `squeue` to empty, then stops every daemon by
 //! its own pid. Where Slurm or munge is not installed (or the test is not
 //! root) it prints a loud SKIPPED line and passes; `.ci/run` installs them.
@@ -192,37 +195,60 @@ fn a_two_task_slurm_array_merges_into_the_unsharded_run() {
 
     let mut cluster = Cluster::start(&dir.join("slurm"));
     let out = dir.join("array");
-    let o = output(
-        cluster
-            .tool("sbatch")
-            .args(["--parsable", "--array=0-1"])
-            .arg(format!("--chdir={}", dir.display()))
-            .arg(format!("--output={}/slurm-%A_%a.out", dir.display()))
-            .env("FINEPOINT", exe)
-            .arg(repo("configs/cluster/slurm-campaign.sbatch"))
-            .arg(&campaign)
-            .arg(&out),
-    );
-    assert!(o.status.success(), "sbatch failed: {}", String::from_utf8_lossy(&o.stderr));
-    let job = stdout(&o).split(';').next().unwrap().to_string();
-    cluster.job = Some(job.clone());
-    let t0 = Instant::now();
-    while !cluster.queue_empty(&job) {
-        assert!(t0.elapsed() < Duration::from_secs(600), "array job {job} still queued after 600 s");
-        std::thread::sleep(Duration::from_millis(500));
-    }
-    let show = stdout(&output(cluster.tool("scontrol").args(["show", "job", &job])));
-    let states: Vec<&str> = show.split_whitespace().filter_map(|w| w.strip_prefix("JobState=")).collect();
-    let logs: String =
-        (0..2).map(|i| std::fs::read_to_string(dir.join(format!("slurm-{job}_{i}.out"))).unwrap_or_default()).collect();
-    assert_eq!(states, ["COMPLETED", "COMPLETED"], "array tasks: {show}\n{logs}");
-    cluster.job = None;
+    let sbatch = |cluster: &Cluster, args: &[&str], script: &str, script_args: &[&Path]| {
+        let o = output(
+            cluster
+                .tool("sbatch")
+                .arg("--parsable")
+                .args(args)
+                .arg(format!("--chdir={}", dir.display()))
+                .env("FINEPOINT", exe)
+                .arg(repo(script))
+                .args(script_args),
+        );
+        assert!(o.status.success(), "sbatch {script} failed: {}", String::from_utf8_lossy(&o.stderr));
+        stdout(&o).split(';').next().unwrap().to_string()
+    };
+    // Wait for `job` to leave the queue; its tasks' states from scontrol.
+    let finish = |cluster: &mut Cluster, job: String| -> Vec<String> {
+        cluster.job = Some(job.clone());
+        let t0 = Instant::now();
+        while !cluster.queue_empty(&job) {
+            assert!(t0.elapsed() < Duration::from_secs(600), "job {job} still queued after 600 s");
+            std::thread::sleep(Duration::from_millis(500));
+        }
+        let show = stdout(&output(cluster.tool("scontrol").args(["show", "job", &job])));
+        cluster.job = None;
+        show.split_whitespace().filter_map(|w| w.strip_prefix("JobState=")).map(str::to_string).collect()
+    };
+    let array_log = format!("--output={}/slurm-%A_%a.out", dir.display());
+    let script = "configs/cluster/slurm-campaign.sbatch";
+    let job = sbatch(&cluster, &["--array=0-1", &array_log], script, &[&campaign, &out]);
+    let logs = |job: &str, tasks: &[u32]| -> String {
+        tasks.iter().map(|i| std::fs::read_to_string(dir.join(format!("slurm-{job}_{i}.out"))).unwrap_or_default()).collect()
+    };
+    let states = finish(&mut cluster, job.clone());
+    assert_eq!(states, ["COMPLETED", "COMPLETED"], "array tasks:\n{}", logs(&job, &[0, 1]));
+
+    // Task 1 "failed": its outputs are gone, and it is resubmitted alone
+    // (`--array=1`, a 1-task array). It must run shard 1/2 again, not 1/1.
+    let first_shard_1 = lines(&out.join("shard-1"));
+    std::fs::remove_dir_all(out.join("shard-1")).unwrap();
+    let again = sbatch(&cluster, &["--array=1", &array_log], script, &[&campaign, &out]);
+    let states = finish(&mut cluster, again.clone());
+    assert_eq!(states, ["COMPLETED"], "the resubmitted task 1:\n{}", logs(&again, &[1]));
+    assert_eq!(lines(&out.join("shard-1")), first_shard_1, "the resubmitted task ran another shard");
+
+    // The merge job, after the array (the resubmission) succeeded.
+    let merge_log = format!("--output={}/slurm-merge-%j.out", dir.display());
+    let dependency = format!("--dependency=afterok:{again}");
+    let merge = sbatch(&cluster, &[&dependency, &merge_log], "configs/cluster/slurm-merge.sbatch", &[&out]);
+    let states = finish(&mut cluster, merge.clone());
+    let merge_out = std::fs::read_to_string(dir.join(format!("slurm-merge-{merge}.out"))).unwrap_or_default();
+    assert_eq!(states, ["COMPLETED"], "the merge job:\n{merge_out}");
+    assert!(merge_out.contains("merged from 2 shards"), "{merge_out}");
 
     let merged = out.join("merged");
-    let o = output(
-        Command::new(exe).args(["campaign", "merge"]).arg(out.join("shard-0")).arg(out.join("shard-1")).arg("--out").arg(&merged),
-    );
-    assert!(o.status.success(), "merge failed: {}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(lines(&merged), lines(&whole), "the Slurm array's merged trials differ from the unsharded run");
     assert_eq!(lines(&whole).len(), 4);
     assert_eq!(summary_without_throughput(&merged), summary_without_throughput(&whole));

@@ -52,7 +52,7 @@ fn fine_guidance_85mm_settles_near_the_sensing_limit() {
 #[test]
 fn slew_respects_the_limit_settles_and_solves() {
     let o = run("slew");
-    let limit = o.scenario.actuator.torque_limit_nm;
+    let limit = o.scenario.actuator.ideal_torque_limit_nm();
     let saturated = o.records.iter().filter(|r| r.command.torque_b_nm.iter().any(|u| u.abs() >= limit * (1.0 - 1e-9))).count();
     assert!(saturated >= 2, "limit reached on {saturated} ticks");
     assert!(o.records.iter().all(|r| r.command.torque_b_nm.iter().all(|u| u.abs() <= limit)));

@@ -48,7 +48,7 @@ fn streamed_figures_equal_those_of_the_kept_ticks() {
     let last_above = los.iter().rposition(|l| *l >= 1.0).expect("the slew starts far off");
     assert!(last_above > 5, "settles after {last_above} ticks");
     assert_eq!(p.settling_time_s, Some(t_s[last_above + 1]));
-    let limit = scn.actuator.torque_limit_nm * (1.0 - 1e-9);
+    let limit = scn.actuator.ideal_torque_limit_nm() * (1.0 - 1e-9);
     let saturated = o.records.iter().filter(|r| r.applied_b_nm.iter().any(|u| u.abs() >= limit)).count() as u64;
     assert!(saturated > 0, "the slew drives the actuator into its limit");
     assert_eq!(p.saturated_ticks, saturated);

@@ -145,5 +145,5 @@ fn flight_model_torque_limit_defaults_to_the_wheel_box() {
     assert_eq!(own.flight_model().unwrap().torque_limit_nm, 1e-3);
     let ideal = parse_scenario(&paper_demo_text(), Path::new("ideal.toml")).unwrap();
     let f = ideal.flight_model().unwrap();
-    assert_eq!((f.torque_limit_nm, f.wheels, f.magnetorquer), (ideal.actuator.torque_limit_nm, None, None));
+    assert_eq!((f.torque_limit_nm, f.wheels, f.magnetorquer), (ideal.actuator.ideal_torque_limit_nm(), None, None));
 }

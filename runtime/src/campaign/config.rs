@@ -1,11 +1,12 @@
 //! The campaign file's typed structure (TOML, unknown keys rejected) and its
-//! validation; keys in errors are dotted paths into the campaign file.
+//! validation, including the keys each kind takes; keys in errors are
+//! dotted paths into the campaign file. The dispersions and the sweep axes
+//! are typed in their own modules.
 
+pub use super::dispersion::{FlightMismatchConfig, InitialDispersionConfig, OrbitDispersionConfig, SpacecraftDispersionConfig};
 pub use super::kind::{Kind, SpectrumConfig};
+pub use super::sweep::{Geometric, LinkedKey, SweepAxis};
 use crate::scenario::RequirementsConfig;
-use finepoint_plant::orbit::OrbitDispersion;
-use finepoint_plant::spacecraft::InertiaDispersion;
-use finepoint_plant::time::Epoch;
 use finepoint_plant::validate::{in_range, non_negative, ConfigError};
 use serde::{Deserialize, Serialize};
 
@@ -67,216 +68,6 @@ pub struct CampaignFile {
 
 fn default_trials() -> u64 {
     4
-}
-
-/// Orbit and epoch ranges (PHYSICS.md: 400–600 km, e ≤ 0.03, perigee > 350 km, 2014–2017).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct OrbitDispersionConfig {
-    /// Lowest semi-major-axis altitude, km.
-    pub altitude_min_km: f64,
-    /// Highest semi-major-axis altitude, km.
-    pub altitude_max_km: f64,
-    /// Largest eccentricity.
-    pub eccentricity_max: f64,
-    /// Lowest perigee altitude, km (draws below are redrawn).
-    pub perigee_min_km: f64,
-    /// First epoch, UTC `YYYY-MM-DDTHH:MM:SSZ`.
-    pub epoch_first: String,
-    /// Last epoch, UTC.
-    pub epoch_last: String,
-}
-
-impl Default for OrbitDispersionConfig {
-    /// The plant's [`OrbitDispersion`] defaults, in config units.
-    fn default() -> Self {
-        let d = OrbitDispersion::default();
-        Self {
-            altitude_min_km: d.altitude_min_km,
-            altitude_max_km: d.altitude_max_km,
-            eccentricity_max: d.eccentricity_max,
-            perigee_min_km: d.perigee_min_km,
-            epoch_first: super::epoch_string(d.epoch_start_jd),
-            epoch_last: super::epoch_string(d.epoch_end_jd),
-        }
-    }
-}
-
-/// Mass-property ranges (PHYSICS.md: 10 %, 10°, 2 cm).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SpacecraftDispersionConfig {
-    /// 1σ scale of each principal moment, %.
-    pub moment_sigma_pct: f64,
-    /// 1σ rotation of the principal frame per axis, degrees.
-    pub axis_sigma_deg: f64,
-    /// Distance of the centre of mass from the geometric centre, m (random direction).
-    pub cg_offset_m: f64,
-}
-
-impl Default for SpacecraftDispersionConfig {
-    /// The plant's [`InertiaDispersion`] defaults, in config units.
-    fn default() -> Self {
-        let d = InertiaDispersion::default();
-        Self { moment_sigma_pct: d.moment_sigma * 100.0, axis_sigma_deg: d.axis_sigma_deg, cg_offset_m: d.cg_offset_m }
-    }
-}
-
-/// Initial error: each axis N(0, σ).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct InitialDispersionConfig {
-    /// 1σ initial attitude error per axis, arcsec.
-    pub attitude_sigma_arcsec: f64,
-    /// 1σ initial body rate per axis, arcsec/s.
-    pub rate_sigma_arcsec_s: f64,
-}
-
-/// Flight-model mismatch knobs (`[flight_model]` of the scenario), each
-/// drawn from the trial's seed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct FlightMismatchConfig {
-    /// 1σ error of each believed principal moment, %.
-    pub inertia_error_pct: Option<f64>,
-    /// 1σ rotation of the believed principal frame, degrees.
-    pub inertia_error_deg: Option<f64>,
-    /// Star tracker mounting error unknown to the filter, arcsec.
-    pub star_tracker_misalignment_arcsec: Option<f64>,
-    /// Telescope mounting error unknown to the filter, arcsec.
-    pub telescope_misalignment_arcsec: Option<f64>,
-}
-
-impl FlightMismatchConfig {
-    /// The knobs that are set, as (key under `[flight_model]`, value).
-    pub fn set_knobs(&self) -> impl Iterator<Item = (&'static str, f64)> {
-        [
-            ("inertia_error_pct", self.inertia_error_pct),
-            ("inertia_error_deg", self.inertia_error_deg),
-            ("star_tracker_misalignment_arcsec", self.star_tracker_misalignment_arcsec),
-            ("telescope_misalignment_arcsec", self.telescope_misalignment_arcsec),
-        ]
-        .into_iter()
-        .filter_map(|(k, v)| v.map(|v| (k, v)))
-    }
-}
-
-/// One sweep axis: a numeric scenario key and its values, and optionally
-/// further keys set from the same value (`also`), so that one axis moves
-/// several keys together — e.g. a wheel's static and dynamic imbalance:
-///
-/// ```toml
-/// [[sweep]]
-/// key = "actuator.wheels.static_imbalance_kg_m"
-/// geometric = { first = 5e-8, ratio = 2.154434690031884, count = 7 }
-/// also = [{ key = "actuator.wheels.dynamic_imbalance_kg_m2", scale = 0.01 }]
-/// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SweepAxis {
-    /// Dotted scenario key, e.g. `telescope.noise.sigma_arcsec`.
-    pub key: String,
-    /// The values, listed.
-    #[serde(default)]
-    pub values: Option<Vec<f64>>,
-    /// Or generated: scale × first × ratio^k, k = 0 … count−1.
-    #[serde(default)]
-    pub geometric: Option<Geometric>,
-    /// Linked keys: each is set to its `scale` × the axis's value at every
-    /// level (absent: the axis sets its own key only).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub also: Vec<LinkedKey>,
-}
-
-/// A scenario key a sweep axis sets besides its own, from the same value.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LinkedKey {
-    /// Dotted scenario key.
-    pub key: String,
-    /// The key's value is `scale` × the axis's value (default 1).
-    #[serde(default = "one")]
-    pub scale: f64,
-}
-
-/// A geometric sequence of sweep values.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Geometric {
-    /// First value before scaling.
-    pub first: f64,
-    /// Ratio between consecutive values.
-    pub ratio: f64,
-    /// Number of values.
-    pub count: u32,
-    /// Factor applied to every value (default 1; e.g. 1/√2 for total → per axis).
-    #[serde(default = "one")]
-    pub scale: f64,
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-impl SweepAxis {
-    /// The axis's values in order.
-    pub fn resolved(&self) -> Vec<f64> {
-        match (&self.values, &self.geometric) {
-            (Some(v), _) => v.clone(),
-            (None, Some(g)) => (0..g.count).map(|k| g.scale * g.first * g.ratio.powi(k as i32)).collect(),
-            (None, None) => vec![],
-        }
-    }
-
-    /// Every key the axis sets at value `x`, with the value it sets: its
-    /// own key (`x`), then each linked key (`scale × x`), in file order.
-    pub fn assignments(&self, x: f64) -> impl Iterator<Item = (&str, f64)> {
-        std::iter::once((self.key.as_str(), x)).chain(self.also.iter().map(move |l| (l.key.as_str(), l.scale * x)))
-    }
-}
-
-impl OrbitDispersionConfig {
-    /// The sampler (epochs parsed).
-    pub fn dispersion(&self) -> Result<OrbitDispersion, ConfigError> {
-        let jd = |key: &str, s: &str| {
-            Epoch::parse(s).map(|e| e.jd_utc()).map_err(|e| ConfigError::new(key, format!("\"{s}\""), e.to_string()))
-        };
-        let d = OrbitDispersion {
-            altitude_min_km: self.altitude_min_km,
-            altitude_max_km: self.altitude_max_km,
-            eccentricity_max: self.eccentricity_max,
-            perigee_min_km: self.perigee_min_km,
-            epoch_start_jd: jd("epoch_first", &self.epoch_first)?,
-            epoch_end_jd: jd("epoch_last", &self.epoch_last)?,
-        };
-        d.validate().map_err(|e| match e.key.as_str() {
-            "epoch_start_jd" => ConfigError { key: "epoch_first".into(), ..e },
-            "epoch_end_jd" => ConfigError { key: "epoch_last".into(), ..e },
-            _ => e,
-        })?;
-        // A perigee floor that only e = 0 at the top altitude meets would
-        // make the sampler redraw forever.
-        if self.altitude_max_km - self.perigee_min_km < 1.0 && self.eccentricity_max > 0.0 {
-            return Err(ConfigError::new("perigee_min_km", self.perigee_min_km, "at least 1 km below altitude_max_km"));
-        }
-        Ok(d)
-    }
-}
-
-impl SpacecraftDispersionConfig {
-    /// The sampler. A closed-loop campaign keeps the moments within 30 %
-    /// (1σ); the spectrum campaign allows the plant's 50 %.
-    pub fn dispersion(&self, kind: Kind) -> Result<InertiaDispersion, ConfigError> {
-        let max_pct = if kind == Kind::Spectrum { 50.0 } else { 30.0 };
-        in_range("moment_sigma_pct", self.moment_sigma_pct, 0.0, max_pct)?;
-        let d = InertiaDispersion {
-            moment_sigma: self.moment_sigma_pct / 100.0,
-            axis_sigma_deg: self.axis_sigma_deg,
-            cg_offset_m: self.cg_offset_m,
-        };
-        d.validate()?;
-        Ok(d)
-    }
 }
 
 /// The most levels a campaign may sweep.
@@ -374,6 +165,53 @@ impl CampaignFile {
                 self.trials_per_level,
                 format!("at most {MAX_TRIALS} trials in all ({levels} levels × trials_per_level)"),
             ));
+        }
+        Ok(())
+    }
+}
+
+impl CampaignFile {
+    /// The keys each kind takes: a spectrum campaign has one level, no
+    /// closed loop (no warm-up, window, initial error or flight model), and
+    /// only it takes `[spectrum]`.
+    fn validate_kind(&self) -> Result<(), ConfigError> {
+        let only = |key: &str, value: String, kind: Kind| {
+            let other = if kind == Kind::Spectrum { Kind::ClosedLoop } else { Kind::Spectrum };
+            Err(ConfigError::new(
+                key,
+                value,
+                format!("absent with kind = \"{}\" (only kind = \"{}\" takes it)", kind.name(), other.name()),
+            ))
+        };
+        match self.kind {
+            Kind::ClosedLoop => {
+                if self.spectrum.is_some() {
+                    return only("spectrum", "[spectrum]".into(), Kind::ClosedLoop);
+                }
+            }
+            Kind::Spectrum => {
+                if self.warmup_s != 0.0 {
+                    return only("warmup_s", self.warmup_s.to_string(), Kind::Spectrum);
+                }
+                if let Some(m) = self.measure_s {
+                    return only("measure_s", m.to_string(), Kind::Spectrum);
+                }
+                if self.initial.is_some() {
+                    return only("initial", "[initial]".into(), Kind::Spectrum);
+                }
+                if let Some((k, v)) = self.flight_model.set_knobs().next() {
+                    return only(&format!("flight_model.{k}"), v.to_string(), Kind::Spectrum);
+                }
+                if !self.sweep.is_empty() {
+                    return only("sweep", format!("{} axes", self.sweep.len()), Kind::Spectrum);
+                }
+                if !self.requirements.is_empty() {
+                    return only("requirements", "[requirements]".into(), Kind::Spectrum);
+                }
+                let s = self.spectrum.clone().unwrap_or_default();
+                in_range("spectrum.periods", s.periods, 1.0, 1000.0)?;
+                in_range("spectrum.sample_rate_hz", s.sample_rate_hz, 1e-3, 100.0)?;
+            }
         }
         Ok(())
     }

@@ -130,7 +130,7 @@ pub fn write_summary_svg(s: &CampaignSummary, levels: &[LevelInfo], out: &Output
                 s.levels.iter().filter_map(|l| Some((l.sensing_total_arcsec?, l.sensing_total_arcsec?))).collect();
             series.push(Series { name: "pointing = sensing".into(), points: diagonal, color: PALETTE[5], dashed: false });
             let chart = LogLogChart {
-                title: format!("{}: RMS pointing vs sensing error ({counts})", s.campaign),
+                title: format!("{}: RMS pointing vs sensing error ({counts})", s.label()),
                 x_label: "total sensing error, √2 × per-axis 1σ [arcsec]".into(),
                 y_label: Y_LABEL.into(),
                 series,
@@ -157,7 +157,7 @@ pub fn write_summary_svg(s: &CampaignSummary, levels: &[LevelInfo], out: &Output
             })
             .collect()
     };
-    let title = format!("{}: RMS pointing vs {key} ({counts})", s.campaign);
+    let title = format!("{}: RMS pointing vs {key} ({counts})", s.label());
     let x_label = swept_label(&key, log);
     if log {
         let chart = LogLogChart { title, x_label, y_label: Y_LABEL.into(), series, vlines: vec![], hlines: vec![] };

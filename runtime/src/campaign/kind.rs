@@ -1,10 +1,7 @@
-//! A campaign's kind — what its trials are — and the keys each kind takes:
-//! a spectrum campaign has one level and no closed loop (no warm-up,
-//! window, initial error, flight model or sweep), and only it takes
-//! `[spectrum]`; errors name the key and the kind that takes it.
+//! A campaign's kind — what its trials are — and the spectrum kind's
+//! sampling (`[spectrum]`); which keys each kind takes is checked with the
+//! campaign file (`CampaignFile::validate`).
 
-use super::config::CampaignFile;
-use finepoint_plant::validate::{in_range, ConfigError};
 use serde::{Deserialize, Serialize};
 
 /// What a campaign's trials are.
@@ -42,52 +39,5 @@ pub struct SpectrumConfig {
 impl Default for SpectrumConfig {
     fn default() -> Self {
         Self { periods: 10.0, sample_rate_hz: 1.0 }
-    }
-}
-
-impl CampaignFile {
-    /// The keys each kind takes: a spectrum campaign has one level, no
-    /// closed loop (no warm-up, window, initial error or flight model), and
-    /// only it takes `[spectrum]`.
-    pub(super) fn validate_kind(&self) -> Result<(), ConfigError> {
-        let only = |key: &str, value: String, kind: Kind| {
-            let other = if kind == Kind::Spectrum { Kind::ClosedLoop } else { Kind::Spectrum };
-            Err(ConfigError::new(
-                key,
-                value,
-                format!("absent with kind = \"{}\" (only kind = \"{}\" takes it)", kind.name(), other.name()),
-            ))
-        };
-        match self.kind {
-            Kind::ClosedLoop => {
-                if self.spectrum.is_some() {
-                    return only("spectrum", "[spectrum]".into(), Kind::ClosedLoop);
-                }
-            }
-            Kind::Spectrum => {
-                if self.warmup_s != 0.0 {
-                    return only("warmup_s", self.warmup_s.to_string(), Kind::Spectrum);
-                }
-                if let Some(m) = self.measure_s {
-                    return only("measure_s", m.to_string(), Kind::Spectrum);
-                }
-                if self.initial.is_some() {
-                    return only("initial", "[initial]".into(), Kind::Spectrum);
-                }
-                if let Some((k, v)) = self.flight_model.set_knobs().next() {
-                    return only(&format!("flight_model.{k}"), v.to_string(), Kind::Spectrum);
-                }
-                if !self.sweep.is_empty() {
-                    return only("sweep", format!("{} axes", self.sweep.len()), Kind::Spectrum);
-                }
-                if !self.requirements.is_empty() {
-                    return only("requirements", "[requirements]".into(), Kind::Spectrum);
-                }
-                let s = self.spectrum.clone().unwrap_or_default();
-                in_range("spectrum.periods", s.periods, 1.0, 1000.0)?;
-                in_range("spectrum.sample_rate_hz", s.sample_rate_hz, 1e-3, 100.0)?;
-            }
-        }
-        Ok(())
     }
 }

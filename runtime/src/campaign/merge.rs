@@ -27,6 +27,9 @@ pub struct Shards {
     pub lines: Vec<String>,
     /// The shard directories, in the order given.
     pub dirs: Vec<PathBuf>,
+    /// Each shard's `[i, n]` and its own work (its trials, wall time and
+    /// jobs: the merged manifest's work sums them), in the order given.
+    pub work: Vec<([u64; 2], Work)>,
 }
 
 /// Refuse an `out` that is one of the shard directories `dirs` (the merge
@@ -97,6 +100,7 @@ pub fn collect_shards(dirs: &[PathBuf]) -> Result<Shards, CampaignError> {
     let manifest0 = shards[0].1.clone();
     let mut lines: Vec<(u64, String)> = Vec::new();
     let mut work = Work::default();
+    let mut per_shard = Vec::with_capacity(shards.len());
     let mut plan: Option<(Option<super::PlanSource>, super::Plan)> = None;
     for (dir, m, [i, n]) in &shards {
         if plan.as_ref().is_none_or(|(source, _)| *source != m.plan) {
@@ -123,6 +127,7 @@ pub fn collect_shards(dirs: &[PathBuf]) -> Result<Shards, CampaignError> {
         work.ticks += m.work.ticks;
         work.wall_s += m.work.wall_s;
         work.jobs += m.work.jobs;
+        per_shard.push(([*i, *n], m.work.clone()));
     }
     lines.sort_by_key(|(i, _)| *i);
     if let Some(w) = lines.windows(2).find(|w| w[0].0 == w[1].0) {
@@ -131,5 +136,5 @@ pub fn collect_shards(dirs: &[PathBuf]) -> Result<Shards, CampaignError> {
     }
     let manifest = Manifest { shard: None, work, ..manifest0 };
     let lines: Vec<String> = lines.into_iter().map(|(_, l)| l).collect();
-    Ok(Shards { manifest, lines, dirs: dirs.to_vec() })
+    Ok(Shards { manifest, lines, dirs: dirs.to_vec(), work: per_shard })
 }

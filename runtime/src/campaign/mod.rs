@@ -25,6 +25,7 @@
 
 mod config;
 mod direct;
+mod dispersion;
 mod dotted;
 mod draw;
 mod figure;
@@ -37,6 +38,7 @@ mod report;
 pub(crate) use report::parse_json_lines;
 mod stats;
 mod summary;
+mod sweep;
 mod trial;
 mod verdict;
 mod verify;

@@ -116,8 +116,17 @@ impl Plan {
     /// (before the campaign's own keys and sweeps).
     pub fn load_with(path: &Path, trials_override: Option<u64>, overrides: &[Override]) -> Result<Self, CampaignError> {
         let text = std::fs::read_to_string(path).map_err(|source| CampaignError::Read { path: path.to_path_buf(), source })?;
-        let file: CampaignFile = toml::from_str(&text)
-            .map_err(|e| CampaignError::Parse { path: path.to_path_buf(), message: e.to_string().trim_end().to_string() })?;
+        let file: CampaignFile = toml::from_str(&text).map_err(|e| {
+            let message = match toml::from_str::<toml::Table>(&text) {
+                Ok(t) if !t.contains_key("scenario") && (t.contains_key("epoch") || t.contains_key("orbit")) => {
+                    "this is a scenario file (it has `epoch`/`[orbit]` and no `scenario = ...`), not a campaign: run it with \
+                     `finepoint run`, or write a campaign file whose `scenario` key names it"
+                        .to_string()
+                }
+                _ => e.to_string().trim_end().to_string(),
+            };
+            CampaignError::Parse { path: path.to_path_buf(), message }
+        })?;
         file.validate().map_err(|source| CampaignError::Invalid { path: path.to_path_buf(), source })?;
         let scenario_path = path.parent().unwrap_or(Path::new(".")).join(&file.scenario);
         let mut all = Vec::with_capacity(file.set.len() + overrides.len());

@@ -114,6 +114,7 @@ pub fn write_outputs(out: &OutputDir, manifest: &Manifest, lines: &[String]) -> 
     let parsed = parse_lines(lines, &out.path("trials.jsonl"))?;
     let mut summary = summarise(&manifest.campaign, &manifest.levels, &parsed, manifest.work.throughput());
     summary.interrupted_after = manifest.interrupted_after;
+    summary.shard = manifest.shard;
     let sealed = write_trials(out, manifest, lines)?;
     out.write_json("summary.json", &summary)?;
     out.write_csv("summary.csv", &summary.csv_rows())?;

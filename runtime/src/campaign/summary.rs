@@ -88,6 +88,20 @@ pub struct CampaignSummary {
     /// finished (the ones summarised), as campaign.json states it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub interrupted_after: Option<u64>,
+    /// `[i, n]` when these are the trials of one shard (`--shard i/n`),
+    /// not the whole campaign: `campaign merge` combines the shards.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<[u64; 2]>,
+}
+
+impl CampaignSummary {
+    /// The campaign's name, with "shard i/n" when these are one shard's trials.
+    pub fn label(&self) -> String {
+        match self.shard {
+            Some([i, n]) => format!("{} (shard {i}/{n}, not the whole campaign)", self.campaign),
+            None => self.campaign.clone(),
+        }
+    }
 }
 
 /// The few fields of a trial line the summary reads (everything else in
@@ -217,6 +231,7 @@ pub fn summarise(campaign: &str, levels: &[LevelInfo], trials: &[TrialLine], thr
         levels,
         throughput,
         interrupted_after: None,
+        shard: None,
     }
 }
 

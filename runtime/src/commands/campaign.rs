@@ -5,6 +5,7 @@
 //! and write the campaign outputs; merge shard outputs of either kind into
 //! the unsharded result.
 
+mod rerun;
 mod trial;
 mod verdict;
 
@@ -19,6 +20,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 use trial::{run_trial, TrialRun};
+
 use verdict::{junit_suite, passes, print_summary};
 
 /// How a trial's estimator and controller are connected.
@@ -99,8 +101,12 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
         crate::junit::check_junit_path(path).map_err(CommandError::Usage)?;
     }
     let stop = r.stop.as_deref();
-    let total = plan.trials();
     let root = r.out.clone().unwrap_or_else(|| PathBuf::from("out").join(format!("campaign-{}", plan.file.name)));
+    let (plan, in_campaign_outputs) = match r.trial {
+        Some(_) => rerun::plan_of_trial(plan, &root, &r.file, r.trials, &r.overrides)?,
+        None => (plan, false),
+    };
+    let total = plan.trials();
     let out = OutputDir::create(&root)?;
     let to_run = match (r.trial, r.shard) {
         (Some(_), _) => 1,
@@ -133,14 +139,18 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
         let (rec, ticks) = (&run.rec, run.ticks);
         let line = serde_json::to_string(rec).expect("trial records serialise");
         if !run.interrupted {
-            out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
+            // Beside the campaign's own outputs the line goes into the
+            // trial's directory: the campaign's trials.jsonl stays whole.
+            let line_out = if in_campaign_outputs { OutputDir::create(&dir)? } else { out.clone() };
+            line_out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
         }
         for p in &run.written {
             eprintln!("wrote {}", p.display());
         }
         let wall = started.elapsed().as_secs_f64();
         println!(
-            "trial {k}: {} ({}), {ticks} ticks in {wall:.2} s ({:.0} ticks/s)",
+            "{}: {} ({}), {ticks} ticks in {wall:.2} s ({:.0} ticks/s)",
+            trial::trial_description(&plan, k),
             rec.status,
             rec.reason.as_deref().unwrap_or("ok"),
             ticks as f64 / wall.max(1e-9)
@@ -188,7 +198,7 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
         trials_sha256: None,
     };
     let summary = write_outputs(&out, &manifest, &results)?;
-    print_summary(&summary, &work);
+    print_summary(&summary, &work, &[]);
     eprintln!("wrote {}/{{trials.jsonl,summary.json,summary.csv,summary.svg,campaign.json}}", root.display());
     if let Some(path) = &r.junit {
         let times_s = times_s.into_inner().expect("no trial panics holding it");
@@ -227,7 +237,7 @@ pub fn run_merge(dirs: &[PathBuf], out: &Path) -> Result<bool, CommandError> {
             .map_err(|e| CommandError::Usage(format!("cannot read back {}: {e}", out.join("campaign.json").display())))?,
     )
     .map_err(|e| CommandError::Usage(format!("{}: {e}", out.join("campaign.json").display())))?;
-    print_summary(&summary, &m.work);
+    print_summary(&summary, &m.work, &shards.work);
     eprintln!("merged {} shards into {}", dirs.len(), out.display());
     Ok(summary.failed == 0)
 }

@@ -250,7 +250,14 @@ pub fn run(r: &RunRequest) -> Result<bool, CommandError> {
         files = files.with_mcap(w);
     }
     let got = crate::process::realtime::apply(r.realtime);
-    let (mut o, failure) = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))?;
+    let progress =
+        crate::progress::TickProgress::start(scn.ticks(), &format!("run {}", scn.name), text::shows_progress(&scn, r.mode));
+    let ran = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| {
+        progress.tick();
+        files.push(t, m)
+    });
+    progress.finish();
+    let (mut o, failure) = ran?;
     let p = &o.summary.processes;
     let nodes = [("estimator", p.estimator), ("controller", p.controller)];
     o.summary.realtime = crate::process::realtime::summary(r.realtime, got, &nodes);

@@ -125,7 +125,7 @@ impl PlantSim {
         }
         Ok(Self {
             body,
-            actuator: TorqueActuator::new(scn.actuator.torque_limit_nm).map_err(|e| e.under("actuator"))?,
+            actuator: TorqueActuator::new(scn.actuator.ideal_torque_limit_nm()).map_err(|e| e.under("actuator"))?,
             env: EnvironmentTrack::new(
                 OrbitPropagator::new(OrbitState::from_elements(&scn.orbit.elements())),
                 scn.epoch()?.jd_utc(),

@@ -251,7 +251,7 @@ impl RunStats {
             target_n: scn.target.direction_n(),
             truth_frame: truth_frame(scn),
             period_s: scn.clock.period_s,
-            actuator_limit_nm: scn.actuator.torque_limit_nm,
+            actuator_limit_nm: scn.actuator.ideal_torque_limit_nm(),
             prev_disturbance_b_nm: None,
             ticks: 0,
             whole: Window::from_s(0.0),

@@ -69,7 +69,8 @@ pub fn load_scenario_with(path: &Path, overrides: &[Override]) -> Result<Scenari
         return Err(ScenarioError::Invalid { path: path.to_path_buf(), at: where_is(&keys, overrides, key, false), source });
     }
     let resolved = resolve_table(&text, path, overrides)?;
-    for w in warnings(&scn).into_iter().chain(inapplicable(&scn, &resolved)) {
+    let wheels = super::wheel_size::warnings(&scn, &resolved);
+    for w in warnings(&scn).into_iter().chain(inapplicable(&scn, &resolved)).chain(wheels) {
         let at = where_is(&keys, overrides, &w.key, false);
         eprintln!("warning: {}{at}: {}", path.display(), w.message);
     }

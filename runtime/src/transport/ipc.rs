@@ -140,10 +140,21 @@ fn err(what: &str, e: impl Debug) -> TransportError {
     TransportError::Ipc(format!("{what}: {e:?}"))
 }
 
-/// The iceoryx2 configuration of a run: defaults plus the run's prefix.
+/// The iceoryx2 configuration of a run: defaults plus the run's prefix,
+/// with iceoryx2's own dead-node cleanup off (on node creation and drop,
+/// and on opening a service). That cleanup reads a dead node's config from
+/// its details file and, when the node died before writing it (a child
+/// killed during start-up), falls back to `Config::global_config()`, which
+/// looks for `config/iceoryx2.toml` and warns "No config file was loaded".
+/// A run's dead nodes are the runtime's to handle: it fails the run on a
+/// dead peer and removes the prefix's files at teardown (and `finepoint
+/// clean` those of a run that died).
 pub fn run_config(prefix: &str) -> Result<Config, TransportError> {
     let mut config = Config::default();
     config.global.prefix = FileName::new(prefix.as_bytes()).map_err(|e| err("invalid iceoryx2 prefix", e))?;
+    config.global.node.cleanup_dead_nodes_on_creation = false;
+    config.global.node.cleanup_dead_nodes_on_destruction = false;
+    config.global.service.cleanup_dead_nodes_on_open = false;
     Ok(config)
 }
 

@@ -20,10 +20,15 @@
 //! | static imbalance U_s | 5e-7 kg·m (0.5 g·mm) | assumption: ISO 1940-1 grade G2.5 for a ≈0.1 kg rotor at 5000 rpm (e = 2.5 mm/s ÷ 523.6 rad/s = 4.8 µm) |
 //! | dynamic imbalance U_d | 5e-9 kg·m² (5 g·mm²) | assumption: U_s times a ≈1 cm rotor half-height |
 //!
+//! The friction, resolution, noise and imbalance rows are this wheel's: a
+//! scenario that describes another wheel (its inertia and limits) and leaves
+//! them out gets them scaled to its size ([`super::scaling`]).
+//!
 //! With these values the spin-down from the speed limit takes
 //! (J_w/c_v)·ln(1 + c_v Ω_max/τ_c) ≈ 1230 s, and the static imbalance at
 //! 5000 rpm is a 0.13 N force.
 
+use super::scaling::{scaled_defaults, REFERENCE_INERTIA_KG_M2, REFERENCE_SPEED_LIMIT_RPM, REFERENCE_TORQUE_LIMIT_NM};
 use crate::validate::{in_range, non_negative, positive, ConfigError};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -48,9 +53,11 @@ pub enum WheelLayout {
 }
 
 /// What a scenario may say about the reaction wheels. Every field has the
-/// RW400 default of the module table.
+/// RW400 default of the module table; read from a scenario, the friction,
+/// resolution, noise and imbalance a scenario leaves out are scaled to the
+/// wheel's size instead ([`super::scaling`], read through `WheelSetFile`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(from = "WheelSetFile")]
 pub struct WheelSetConfig {
     /// `"orthogonal"` (3 wheels) or `"pyramid"` (4 wheels); default orthogonal.
     pub layout: WheelLayout,
@@ -91,9 +98,9 @@ impl Default for WheelSetConfig {
         Self {
             layout: WheelLayout::Orthogonal,
             cant_deg: (1.0 / 3f64.sqrt()).acos().to_degrees(),
-            inertia_kg_m2: 0.050 / (5000.0 * RPM_TO_RAD_S),
-            torque_limit_nm: 8e-3,
-            speed_limit_rpm: 5000.0,
+            inertia_kg_m2: REFERENCE_INERTIA_KG_M2,
+            torque_limit_nm: REFERENCE_TORQUE_LIMIT_NM,
+            speed_limit_rpm: REFERENCE_SPEED_LIMIT_RPM,
             viscous_nm_s_rad: 1e-7,
             coulomb_nm: 2e-5,
             coulomb_smoothing_rad_s: 1.0,
@@ -103,6 +110,53 @@ impl Default for WheelSetConfig {
             dynamic_imbalance_kg_m2: 5e-9,
             positions_m: None,
             initial_speed_rpm: None,
+        }
+    }
+}
+
+/// `[actuator.wheels]` as a file writes it: the size-dependent values may
+/// be absent and are then scaled to the wheel ([`super::scaling`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WheelSetFile {
+    layout: Option<WheelLayout>,
+    cant_deg: Option<f64>,
+    inertia_kg_m2: Option<f64>,
+    torque_limit_nm: Option<f64>,
+    speed_limit_rpm: Option<f64>,
+    viscous_nm_s_rad: Option<f64>,
+    coulomb_nm: Option<f64>,
+    coulomb_smoothing_rad_s: Option<f64>,
+    torque_lsb_nm: Option<f64>,
+    torque_noise_nm_rt_hz: Option<f64>,
+    static_imbalance_kg_m: Option<f64>,
+    dynamic_imbalance_kg_m2: Option<f64>,
+    positions_m: Option<Vec<[f64; 3]>>,
+    initial_speed_rpm: Option<Vec<f64>>,
+}
+
+impl From<WheelSetFile> for WheelSetConfig {
+    fn from(f: WheelSetFile) -> Self {
+        let d = Self::default();
+        let inertia_kg_m2 = f.inertia_kg_m2.unwrap_or(d.inertia_kg_m2);
+        let torque_limit_nm = f.torque_limit_nm.unwrap_or(d.torque_limit_nm);
+        let speed_limit_rpm = f.speed_limit_rpm.unwrap_or(d.speed_limit_rpm);
+        let s = scaled_defaults(inertia_kg_m2, torque_limit_nm, speed_limit_rpm);
+        Self {
+            layout: f.layout.unwrap_or(d.layout),
+            cant_deg: f.cant_deg.unwrap_or(d.cant_deg),
+            inertia_kg_m2,
+            torque_limit_nm,
+            speed_limit_rpm,
+            viscous_nm_s_rad: f.viscous_nm_s_rad.unwrap_or(s.viscous_nm_s_rad),
+            coulomb_nm: f.coulomb_nm.unwrap_or(s.coulomb_nm),
+            coulomb_smoothing_rad_s: f.coulomb_smoothing_rad_s.unwrap_or(d.coulomb_smoothing_rad_s),
+            torque_lsb_nm: f.torque_lsb_nm.unwrap_or(s.torque_lsb_nm),
+            torque_noise_nm_rt_hz: f.torque_noise_nm_rt_hz.unwrap_or(s.torque_noise_nm_rt_hz),
+            static_imbalance_kg_m: f.static_imbalance_kg_m.unwrap_or(s.static_imbalance_kg_m),
+            dynamic_imbalance_kg_m2: f.dynamic_imbalance_kg_m2.unwrap_or(s.dynamic_imbalance_kg_m2),
+            positions_m: f.positions_m,
+            initial_speed_rpm: f.initial_speed_rpm,
         }
     }
 }

@@ -31,8 +31,12 @@
 mod config;
 mod dynamics;
 mod motor;
+mod scaling;
 mod set;
 
 pub use config::{WheelLayout, WheelSetConfig, RPM_TO_RAD_S};
 pub use dynamics::{WheelStepReport, WheeledBody, WheeledState};
+pub use scaling::{
+    scaled_defaults, ScaledWheelDefaults, REFERENCE_INERTIA_KG_M2, REFERENCE_SPEED_LIMIT_RPM, REFERENCE_TORQUE_LIMIT_NM,
+};
 pub use set::{Wheel, WheelSet, WheelVector, MAX_WHEELS, MIN_STEPS_PER_REVOLUTION};

@@ -19,6 +19,15 @@ fn transport_name(t: &TrialTransport) -> &'static str {
     }
 }
 
+/// "campaign NAME, trial K of N, level L (key = value, …)": which trial of
+/// which sweep level a run is.
+pub(super) fn trial_description(plan: &Plan, index: u64) -> String {
+    let level = plan.level_of(index);
+    let set: Vec<String> = plan.levels[level].info.set_values().map(|(k, v)| format!("{k} = {v}")).collect();
+    let at = if set.is_empty() { String::new() } else { format!(" ({})", set.join(", ")) };
+    format!("campaign {}, trial {index} of {}, level {level}{at}", plan.file.name, plan.trials())
+}
+
 /// What one trial's run produced.
 pub(super) struct TrialRun {
     /// Its line of trials.jsonl.
@@ -51,7 +60,15 @@ pub(super) fn run_trial(
         Ok(s) => s,
         Err(reason) => return failed(rec, reason.clone()),
     };
-    let (scn, dispersed) = draw_trial(plan, level_scn, index);
+    let (mut scn, dispersed) = draw_trial(plan, level_scn, index);
+    // The campaign measures after warmup_s: so do the trial's settled
+    // figures (and the requirements on them), here and in a `--trial` rerun.
+    scn.report.settled_after_s = plan.warmup_s();
+    scn.description = trial_description(plan, index);
+    if files_in.is_some() {
+        // A rerun's own outputs name the trial, not the base scenario.
+        scn.name = format!("{}-trial-{index}", plan.file.name);
+    }
     rec.seed = scn.seed;
     rec.dispersed = Some(dispersed);
     if let Err(e) = scn.validate() {

@@ -8,12 +8,35 @@ use crate::numfmt::readable;
 use std::collections::BTreeMap;
 
 /// Print the campaign's one-line result and its per-level table.
-pub(super) fn print_summary(s: &CampaignSummary, work: &Work) {
+/// `merged`: the shards' own work when `s` is a merge (each ran on its own,
+/// so their jobs and times are listed, not added up).
+pub(super) fn print_summary(s: &CampaignSummary, work: &Work, merged: &[([u64; 2], Work)]) {
     let t = work.throughput();
-    println!(
-        "{} — {} trials, {} failed, {:.1} s: {:.2} trials/s, {:.0} ticks/s over {} jobs",
-        s.campaign, s.trials, s.failed, work.wall_s, t.trials_per_s, t.ticks_per_s, t.jobs
-    );
+    if merged.is_empty() {
+        println!(
+            "{} — {} trials, {} failed, {:.1} s: {:.2} trials/s, {:.0} ticks/s over {} jobs",
+            s.label(),
+            s.trials,
+            s.failed,
+            work.wall_s,
+            t.trials_per_s,
+            t.ticks_per_s,
+            t.jobs
+        );
+    } else {
+        let each: Vec<String> = merged
+            .iter()
+            .map(|([i, n], w)| format!("shard {i}/{n}: {} trials in {:.1} s over {} jobs", w.trials, w.wall_s, w.jobs))
+            .collect();
+        println!(
+            "{} — {} trials, {} failed, merged from {} shards ({})",
+            s.label(),
+            s.trials,
+            s.failed,
+            merged.len(),
+            each.join("; ")
+        );
+    }
     println!(
         "  {:>13} {:>9} {:>4} {:>6} {:>5} {:>13} {:>9} {:>9} {:>9} {:>9} {:>11} {:>10}",
         "sensing/axis″",

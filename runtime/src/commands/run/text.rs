@@ -1,6 +1,9 @@
-//! The text summary `finepoint run` prints (summary.json says the same in full).
+//! The text `finepoint run` prints: its summary (summary.json says the same
+//! in full) and whether it draws a progress line while it runs.
 
 use crate::run_report::RunSummary;
+use crate::scenario::Scenario;
+use crate::scheduler::Mode;
 
 /// Print the text summary of a run.
 pub(super) fn print_summary(s: &RunSummary) {
@@ -193,4 +196,15 @@ fn print_realtime(r: &crate::process::realtime::RealtimeSummary) {
     if r.nodes.is_empty() {
         println!("    nodes                   threads of the scheduler process: they inherit its settings");
     }
+}
+
+/// Plant steps above which a lockstep run shows its progress line (the
+/// 600 s wheel scenarios at 1 ms: 600 000; paper-demo: 60 000, about a second).
+const PROGRESS_PLANT_STEPS: u64 = 200_000;
+
+/// Whether `run` draws a progress line on stderr (when it is a terminal):
+/// every paced run (it takes its simulated time in wall-clock time), and a
+/// lockstep run of many plant steps.
+pub(super) fn shows_progress(scn: &Scenario, mode: Mode) -> bool {
+    matches!(mode, Mode::Paced { .. }) || scn.ticks().saturating_mul(scn.clock.steps_per_tick() as u64) >= PROGRESS_PLANT_STEPS
 }

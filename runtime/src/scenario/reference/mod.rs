@@ -131,6 +131,12 @@ mod tests {
             .collect();
         for d in KEYS {
             match d.presence {
+                // The ideal torquer's own limit is refused with the wheels.
+                Presence::Optional(ex) if d.key == "actuator.torque_limit_nm" => {
+                    let set = [Override::parse(&format!("{}={ex}", d.key)).unwrap()];
+                    let scn = parse_scenario_with(&base, Path::new("t.toml"), &set).map_err(|e| e.to_string()).unwrap();
+                    all.extend(keys_of(&scn));
+                }
                 Presence::Optional(ex) => optional.push(Override::parse(&format!("{}={ex}", d.key)).unwrap()),
                 Presence::Variant(table) => {
                     let parent = d.key.rsplit_once('.').unwrap().0;

@@ -127,7 +127,7 @@ pub fn collect_shards(dirs: &[PathBuf]) -> Result<Shards, CampaignError> {
         work.ticks += m.work.ticks;
         work.wall_s += m.work.wall_s;
         work.jobs += m.work.jobs;
-        per_shard.push(([*i, *n], m.work.clone()));
+        per_shard.push(([*i, *n], m.work));
     }
     lines.sort_by_key(|(i, _)| *i);
     if let Some(w) = lines.windows(2).find(|w| w[0].0 == w[1].0) {

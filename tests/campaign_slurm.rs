@@ -12,6 +12,10 @@
 //! cancels the job, waits for `squeue` to empty, then stops every daemon by
 //! its own pid. Where Slurm or munge is not installed (or the test is not
 //! root) it prints a loud SKIPPED line and passes; `.ci/run` installs them.
+//!
+//! Seen failing: with the script's old shard count (SLURM_ARRAY_TASK_COUNT)
+//! the resubmitted task ran `--shard 1/1` and failed ("expected i/n with
+//! 0 ≤ i < n").
 
 mod campaign_common;
 use campaign_common::{lines, repo, summary_without_throughput};

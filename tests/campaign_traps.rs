@@ -5,9 +5,10 @@
 //! (table, plot title, summary.json) and a merge lists each shard's own
 //! jobs rather than their sum; `campaign` given a scenario file says so.
 //!
-//! Seen failing: with the campaign.json read-back removed, `--trial 2`
-//! reran trial 2 of 2 trials per level (level 1: the line differed)
-//! and `--trials 2` was accepted.
+//! Seen failing: with the campaign.json read-back removed (`--trial 2`
+//! then reruns trial 2 of the file's 2 trials per level, level 1, and
+//! writes its line over the campaign's trials.jsonl), the rerun test went
+//! red.
 
 mod campaign_common;
 use campaign_common::*;

@@ -4,7 +4,7 @@
 //! pipe (tests, CI) stderr carries no bar and `--json` stdout is exactly the
 //! summary.
 //!
-//! Seen failing: with `TickProgress` started disabled the pseudo-terminal
+//! Seen failing: with `shows_progress` returning false the pseudo-terminal
 //! test went red (no "run paper-demo [" in its output).
 
 use std::path::Path;

@@ -8,7 +8,10 @@
 //! that do nothing for the chosen actuator exit 2 naming the key.
 //!
 //! Seen failing: with `WheelSetConfig`'s file reading the RW400 values
-//! instead of the scaled ones, the pointing test went red (4.95″ > 1.39″).
+//! instead of the scaled ones, the pointing test went red at the resolved
+//! LSB (the RW400's 2.441e-7 N·m); that wheel points at 4.95″, above the
+//! 3 × 0.465″ allowed. With `check_applicable` disabled, the refusal test
+//! went red at `actuator.wheels.inertia_kg_m2` on the ideal torquer.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -15,7 +15,12 @@
 //! loan (48 bytes, `ChunkMutSharedState::new`; see tests/alloc_free_tick.rs).
 //! Nodes never install signal handlers (the runtime handles SIGINT/SIGTERM). Every run lives under its own
 //! `config.global.prefix`, built from `Config::default()` so no config file
-//! from the working directory or home is read.
+//! from the working directory or home is read ([`run_config`], in
+//! `ipc_config.rs` with the process's global config).
+//!
+//! Above 300 lines: the node, its QoS and both port types share the
+//! service pairing and the error mapping written here once; splitting the
+//! publisher from the subscriber is left to issue 26's house item.
 
 use super::{monotonic_ns, Publisher, Stamped, Subscriber, TransportError};
 use bytemuck::Zeroable;
@@ -28,6 +33,8 @@ use iceoryx2::prelude::*;
 use iceoryx2::service::builder::publish_subscribe::{PublishSubscribeOpenError, PublishSubscribeOpenOrCreateError};
 use std::fmt::Debug;
 use std::time::{Duration, Instant};
+
+pub use super::ipc_config::{run_config, settle_global_config};
 
 type PubSubFactory<T> = iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, ()>;
 type EventFactory = iceoryx2::service::port_factory::event::PortFactory<ipc::Service>;
@@ -138,40 +145,6 @@ pub struct IpcNode {
 
 fn err(what: &str, e: impl Debug) -> TransportError {
     TransportError::Ipc(format!("{what}: {e:?}"))
-}
-
-/// The iceoryx2 configuration of a run: defaults plus the run's prefix.
-/// Before the first one, iceoryx2's global config is set to its defaults
-/// ([`settle_global_config`]), so iceoryx2 never looks for a config file.
-pub fn run_config(prefix: &str) -> Result<Config, TransportError> {
-    settle_global_config();
-    let mut config = Config::default();
-    config.global.prefix = FileName::new(prefix.as_bytes()).map_err(|e| err("invalid iceoryx2 prefix", e))?;
-    Ok(config)
-}
-
-/// Set iceoryx2's process-wide config to its defaults, once. Every node of
-/// a run has the run's own config, but iceoryx2's dead-node cleanup (on
-/// node creation and drop, on opening a service) reads a dead node's config
-/// from its details file, and when the node died before writing it (a child
-/// killed during start-up) falls back to `Config::global_config()`: that
-/// looks for `config/iceoryx2.toml` in the working directory, the user's
-/// and the system's, and warns "No config file was loaded" when there is
-/// none. Setting the global config from a file of our own (empty: every
-/// default) first means that lookup never happens. A file that cannot be
-/// written leaves iceoryx2 to its lookup (and its warning), nothing worse.
-pub fn settle_global_config() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let path = std::env::temp_dir().join(format!("finepoint-iceoryx2-{}.toml", std::process::id()));
-        let text = "# finepoint: iceoryx2's defaults as its global config (each run sets its own prefix)\n";
-        if std::fs::write(&path, text).is_ok() {
-            if let Ok(file) = iceoryx2::prelude::FilePath::new(path.to_string_lossy().as_bytes()) {
-                let _ = Config::setup_global_config_from_file(&file);
-            }
-            let _ = std::fs::remove_file(&path);
-        }
-    });
 }
 
 impl IpcNode {

@@ -15,6 +15,7 @@
 
 pub mod inproc;
 pub mod ipc;
+mod ipc_config;
 
 use std::time::Duration;
 

@@ -306,8 +306,14 @@ pub fn run(r: &RunRequest) -> Result<bool, CommandError> {
         files = files.with_mcap(w);
     }
     let got = crate::process::realtime::apply(r.realtime);
-    let (mut o, failure) = match execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| files.push(t, m))
-    {
+    let progress =
+        crate::progress::TickProgress::start(scn.ticks(), &format!("run {}", scn.name), text::shows_progress(&scn, r.mode));
+    let ran = execute_partial(&scn, &r.transport, r.mode, r.stop.as_deref(), 0.0, &mut |t, m| {
+        progress.tick();
+        files.push(t, m)
+    });
+    progress.finish();
+    let (mut o, failure) = match ran {
         Ok(run) => run,
         // Failed before its first tick: the files still say so.
         Err(CommandError::Run(e)) => (failed_at_start(&scn, &r.transport, r.mode, &e)?, Some(e)),

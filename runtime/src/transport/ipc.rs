@@ -15,7 +15,9 @@
 //! loan (48 bytes, `ChunkMutSharedState::new`; see tests/alloc_free_tick.rs).
 //! Nodes never install signal handlers (the runtime handles SIGINT/SIGTERM). Every run lives under its own
 //! `config.global.prefix`, built from `Config::default()` so no config file
-//! from the working directory or home is read.
+//! from the working directory or home is read ([`run_config`], in
+//! `ipc_config.rs` with the process's global config).
+//! The channel names and the services' settings are in `ipc_services.rs`.
 
 use super::{monotonic_ns, Publisher, Stamped, Subscriber, TransportError};
 use bytemuck::Zeroable;
@@ -28,6 +30,8 @@ use iceoryx2::prelude::*;
 use iceoryx2::service::builder::publish_subscribe::{PublishSubscribeOpenError, PublishSubscribeOpenOrCreateError};
 use std::fmt::Debug;
 use std::time::{Duration, Instant};
+
+pub use super::ipc_config::{run_config, settle_global_config};
 
 type PubSubFactory<T> = iceoryx2::service::port_factory::publish_subscribe::PortFactory<ipc::Service, T, ()>;
 type EventFactory = iceoryx2::service::port_factory::event::PortFactory<ipc::Service>;
@@ -78,13 +82,6 @@ pub struct IpcNode {
 
 fn err(what: &str, e: impl Debug) -> TransportError {
     TransportError::Ipc(format!("{what}: {e:?}"))
-}
-
-/// The iceoryx2 configuration of a run: defaults plus the run's prefix.
-pub fn run_config(prefix: &str) -> Result<Config, TransportError> {
-    let mut config = Config::default();
-    config.global.prefix = FileName::new(prefix.as_bytes()).map_err(|e| err("invalid iceoryx2 prefix", e))?;
-    Ok(config)
 }
 
 impl IpcNode {

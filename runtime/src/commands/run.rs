@@ -1,10 +1,14 @@
 //! `finepoint run SCENARIO.toml`: a closed-loop run, its files and its summary.
 
+mod direct;
+mod external;
 mod files;
 mod mode;
 mod text;
 mod verdict;
 
+pub use direct::{execute_direct, execute_direct_partial};
+use external::{failed_at_start, name_external, prepare_external};
 pub use files::{create_log, create_mcap, log_end, RunFiles};
 pub use mode::{check_mode, PACED_PERIOD_RANGE_S};
 pub use verdict::{judge, junit_suite};
@@ -147,92 +151,6 @@ pub fn execute_partial(
     };
     let mut o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
     name_external(&mut o.summary, transport);
-    Ok((o, outcome.failure))
-}
-
-/// Say in the summary which nodes were the user's own processes.
-fn name_external(summary: &mut RunSummary, transport: &Transport) {
-    if let Transport::Ipc(opts) = transport {
-        summary.external = opts.external.roles.iter().map(|r| r.to_string()).collect();
-        if opts.external.has("controller") {
-            summary.controller_law = "external controller (the user's process)".into();
-        }
-    }
-}
-
-/// The outcome of a run that failed before its first tick (a node that
-/// could not start, an external node refused or silent): no tick, status
-/// "failed" and the reason, so that summary.json says what happened.
-fn failed_at_start(scn: &Scenario, transport: &Transport, mode: Mode, e: &RunError) -> Result<RunOutcome, CommandError> {
-    let processes = Processes { scheduler: std::process::id(), estimator: 0, controller: 0 };
-    let placement = match transport {
-        Transport::Inproc => "in-process threads, unpinned".to_string(),
-        Transport::Ipc(o) => crate::process::placement(o.pin),
-    };
-    let mut o = summarise_run(scn, transport.name(), placement, mode, new_stats(scn, mode, 0.0), processes, Some(e))?;
-    name_external(&mut o.summary, transport);
-    Ok(o)
-}
-
-/// The checks of `--external…` that need the scenario (exit 2), and the
-/// removal of a previous run's `--external-env` files, so that a script
-/// waiting for them never reads a stale prefix.
-fn prepare_external(scn: &Scenario, transport: &Transport) -> Result<(), CommandError> {
-    let Transport::Ipc(opts) = transport else { return Ok(()) };
-    let ext = &opts.external;
-    if ext.has("controller") && ext.command == finepoint_msgs::command_mode::WHEELS {
-        let wheels = scn.flight_model()?.wheels.is_some();
-        if !wheels {
-            return Err(CommandError::Usage(format!(
-                "`--external-command wheels` needs reaction wheels: scenario {:?} has `[actuator] kind = \"ideal\"`; use body-torque (the default)",
-                scn.name
-            )));
-        }
-    }
-    if let Some(file) = &ext.env_file {
-        let (json, sh) = crate::process::env_file_paths(file);
-        for p in [&json, &sh] {
-            match std::fs::remove_file(p) {
-                Ok(()) => {}
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(e) => return Err(CommandError::Usage(format!("`--external-env` {}: cannot replace it: {e}", p.display()))),
-            }
-        }
-        let dir = json.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
-        if !dir.is_dir() {
-            return Err(CommandError::Usage(format!(
-                "`--external-env` {}: its directory {} does not exist",
-                json.display(),
-                dir.display()
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// As [`execute_with`] (lockstep), with the estimator and controller called
-/// directly on the scheduler's thread ([`crate::campaign::run_direct`]): the
-/// same node code and digest, no thread hand-offs. Campaigns use it.
-pub fn execute_direct(scn: &Scenario) -> Result<RunOutcome, CommandError> {
-    completed(execute_direct_partial(scn, None, 0.0, &mut |_, _| Ok(()))?)
-}
-
-/// As [`execute_partial`] (lockstep) with the nodes called directly
-/// ([`execute_direct`]).
-pub fn execute_direct_partial(
-    scn: &Scenario,
-    stop: Option<&std::sync::atomic::AtomicBool>,
-    measured_from_s: f64,
-    on_tick: TickSink<'_>,
-) -> Result<(RunOutcome, Option<RunError>), CommandError> {
-    check_mode(scn, Mode::Lockstep)?;
-    let mut stats = new_stats(scn, Mode::Lockstep, measured_from_s);
-    let outcome = crate::campaign::run_direct(scn, stop, &mut |r| {
-        let m = stats.push(r);
-        on_tick(r, &m)
-    })?;
-    let placement = "direct calls on the scheduler's thread".to_string();
-    let o = summarise_run(scn, "direct", placement, Mode::Lockstep, stats, Processes::this_process(), outcome.failure.as_ref())?;
     Ok((o, outcome.failure))
 }
 

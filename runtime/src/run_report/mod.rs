@@ -1,6 +1,7 @@
 //! What a closed-loop run reports: per-tick metrics, the summary, the
 //! trajectory CSV, the pointing plot, and the determinism digest.
 
+mod accumulators;
 mod blame;
 mod blame_summary;
 mod digest;
@@ -11,6 +12,7 @@ mod resolved;
 mod span_trace;
 mod stats;
 mod summary;
+mod summary_parts;
 mod trajectory;
 mod verdict;
 mod wheel_stats;
@@ -23,9 +25,10 @@ pub use metrics::{estimate_status, estimate_status_of, tick_metrics, TickMetrics
 pub use misses::{MissRow, MissesWriter, MISSES_COLUMNS};
 pub use resolved::{controller_law, sensors_summary};
 pub use stats::{Counts, FiniteMean, Rms, RunStats, Window};
-pub use summary::{
-    AlignmentSummary, BudgetUs, DeadlineReport, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary,
-    Processes, Rejected, RunSummary, SensorsSummary, SolveTimes, TelescopeSummary,
+pub use summary::{DeadlineReport, RunSummary};
+pub use summary_parts::{
+    AlignmentSummary, BudgetUs, FlightModelSummary, GyroSummary, InertiaSummary, MpcSummary, PointingSummary, Processes,
+    Rejected, SensorsSummary, SolveTimes, TelescopeSummary,
 };
 pub use trajectory::{
     LosTrace, PointingTrace, TrajectoryRow, TrajectoryWriter, WheelColumns, MAX_LOS_POINTS, MAX_POINTING_POINTS,

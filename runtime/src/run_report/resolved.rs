@@ -2,7 +2,7 @@
 //! plant and the nodes resolve them: the telescope's per-axis σ and where it
 //! came from, the gyro preset's numbers, the control law in words.
 
-use super::summary::{GyroSummary, SensorsSummary, TelescopeSummary};
+use super::summary_parts::{GyroSummary, SensorsSummary, TelescopeSummary};
 use crate::scenario::Scenario;
 use finepoint_controller::ControllerKind;
 use finepoint_plant::constants::ARCSEC_RAD;

@@ -51,9 +51,12 @@ fn spectrum_shards_merge_into_the_unsharded_run_and_one_trial_reruns_alone() {
         assert!(o.status.success(), "{}", text(&o));
     }
     let (s0, s1) = (tmp.path().join("shard-0"), tmp.path().join("shard-1"));
-    // A shard holds its own slice: trials 0, 2, 4 and 1, 3.
+    // A shard holds its own slice: trials 0, 2, 4 and 1, 3, and says so.
     assert_eq!(lines(&s0).len(), 3);
     assert_eq!(lines(&s1).len(), 2);
+    assert_eq!(json(&s1.join("summary.json"))["shard"], serde_json::json!([1, 2]));
+    assert!(std::fs::read_to_string(s1.join("spectrum.svg")).unwrap().contains("shard 1/2"));
+    assert!(json(&whole.join("summary.json")).get("shard").is_none(), "the whole campaign is no shard");
     let merged = tmp.path().join("merged");
     let o = finepoint(&["campaign", "merge", s1.to_str().unwrap(), s0.to_str().unwrap(), "--out", merged.to_str().unwrap()]);
     assert!(o.status.success(), "{}", text(&o));
@@ -100,6 +103,13 @@ fn spectrum_shards_merge_into_the_unsharded_run_and_one_trial_reruns_alone() {
     let own_peak =
         own.lines().skip(2).map(|l| l.split(',').nth(1).unwrap().parse::<f64>().unwrap()).fold(f64::NEG_INFINITY, f64::max);
     assert_eq!(own_peak, peaks[3], "trial 3's own spectrum peaks at its line's peak");
+    // Rerun beside the campaign's own outputs: its trials.jsonl stays whole,
+    // the line goes into trial-3/.
+    let before = bytes(&whole, "trials.jsonl");
+    let o = run_campaign(&file, &whole, &["--trial", "3"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(bytes(&whole, "trials.jsonl") == before, "the campaign's trials.jsonl was rewritten by the rerun");
+    assert_eq!(lines(&whole.join("trial-3")), vec![all[3].clone()]);
 
     // Merge refuses a missing shard and a duplicated one.
     let bad = tmp.path().join("bad");

@@ -120,7 +120,13 @@ pub fn run(r: &CampaignRequest) -> Result<bool, CommandError> {
                 "`--junit` and `--require-pass-rate` judge closed-loop trials: a kind = \"spectrum\" campaign has its own study check".into(),
             ));
         }
-        let ask = super::disturbances::SpectrumAsk { jobs, shard: r.shard, trial: r.trial, record: r.record.is_some() };
+        let ask = super::disturbances::SpectrumAsk {
+            jobs,
+            shard: r.shard,
+            trial: r.trial,
+            record: r.record.is_some(),
+            in_campaign_outputs,
+        };
         return super::disturbances::run_spectrum_campaign(&plan, &root, &out, &ask, stop);
     }
     if r.record.is_some() && r.trial.is_none() {

@@ -85,6 +85,9 @@ pub struct SpectrumAsk {
     pub trial: Option<u64>,
     /// `--record` was given (a spectrum trial has no messages to record).
     pub record: bool,
+    /// With `trial`: the output directory holds the campaign's own outputs,
+    /// so the rerun's line goes into `trial-K/` and its trials.jsonl stays whole.
+    pub in_campaign_outputs: bool,
 }
 
 /// `finepoint campaign` of a `kind = "spectrum"` file; `Ok(false)` when a trial failed.
@@ -114,7 +117,8 @@ pub fn run_spectrum_campaign(
             return Err(CommandError::Interrupted(format!("trial {k} was stopped; nothing written")));
         };
         let line = serde_json::to_string(&rec).expect("trial records serialise");
-        out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
+        let line_out = if ask.in_campaign_outputs { &dir } else { out };
+        line_out.write_bytes("trials.jsonl", format!("{line}\n").as_bytes())?;
         for p in &written {
             eprintln!("wrote {}", p.display());
         }

@@ -124,7 +124,7 @@ pub fn write_outputs(
     written.push(out.write_bytes("envelope.bin", &env.to_bytes())?);
     if let Some(numbers) = &summary.spectrum {
         written.push(write_spectrum_csv(out, env)?);
-        written.push(plot(out, env, summary.trials - summary.failed, numbers.orbital_frequency_hz)?);
+        written.push(plot(out, env, summary.trials - summary.failed, numbers.orbital_frequency_hz, summary.shard)?);
     }
     written.push(out.write_json("summary.json", &summary)?);
     written.push(out.write_json("campaign.json", &sealed)?);
@@ -145,7 +145,13 @@ pub fn write_spectrum_csv(out: &OutputDir, env: &TrackedEnvelopes) -> Result<Pat
     out.write_bytes("spectrum.csv", &spectrum_csv(&rows, out)?)
 }
 
-fn plot(out: &OutputDir, env: &TrackedEnvelopes, trials: u64, f_orb: f64) -> Result<PathBuf, OutputError> {
+fn plot(
+    out: &OutputDir,
+    env: &TrackedEnvelopes,
+    trials: u64,
+    f_orb: f64,
+    shard: Option<[u64; 2]>,
+) -> Result<PathBuf, OutputError> {
     let curve = |name: &str, s: &crate::spectrum::Spectrum, color, dashed| Series {
         name: name.to_string(),
         points: decimate_log_max(&(0..s.asd.len()).map(|i| (s.frequency_hz(i), s.asd[i])).collect::<Vec<_>>(), 1500),
@@ -153,7 +159,10 @@ fn plot(out: &OutputDir, env: &TrackedEnvelopes, trials: u64, f_orb: f64) -> Res
         dashed,
     };
     let chart = LogLogChart {
-        title: format!("Disturbance torque ASD, max over {trials} trials"),
+        title: format!(
+            "Disturbance torque ASD, max over {trials} trials{}",
+            shard.map_or(String::new(), |[i, n]| format!(" (shard {i}/{n}, not the whole campaign)"))
+        ),
         x_label: "frequency [Hz]".into(),
         y_label: "ASD [µN·m/√Hz], study normalisation (√2 × one-sided)".into(),
         series: vec![

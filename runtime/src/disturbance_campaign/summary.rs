@@ -38,6 +38,10 @@ pub struct Summary {
     pub spectrum: Option<SpectrumNumbers>,
     /// How fast the campaign ran (the only part that differs between runs).
     pub throughput: Throughput,
+    /// `[i, n]` when these are the trials of one shard (`--shard i/n`),
+    /// not the whole campaign: `campaign merge` combines the shards.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<[u64; 2]>,
 }
 
 /// The envelope's numbers of summary.json.
@@ -149,6 +153,7 @@ impl Summary {
             sample_rate_hz: sm.sample_rate_hz,
             spectrum,
             throughput: manifest.work.throughput(),
+            shard: manifest.shard,
         }
     }
 }
@@ -160,7 +165,8 @@ impl Summary {
         let w = &mut t;
         let _ = writeln!(
             w,
-            "disturbance spectrum: {} trials, seed {}, {} orbital periods each, sampled at {} Hz",
+            "disturbance spectrum{}: {} trials, seed {}, {} orbital periods each, sampled at {} Hz",
+            self.shard.map_or(String::new(), |[i, n]| format!(" (shard {i}/{n}, not the whole campaign)")),
             if self.interrupted {
                 format!("{} of {} (interrupted)", self.trials, self.trials_requested)
             } else {

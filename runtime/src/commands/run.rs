@@ -145,11 +145,7 @@ pub fn execute_partial(
             (r, Processes { scheduler: p.scheduler, estimator: p.estimator, controller: p.controller })
         }
     };
-    let placement = match transport {
-        Transport::Inproc => "in-process threads, unpinned".to_string(),
-        Transport::Ipc(o) => crate::process::placement(o.pin),
-    };
-    let mut o = summarise_run(scn, transport.name(), placement, mode, stats, processes, outcome.failure.as_ref())?;
+    let mut o = summarise_run(scn, transport.name(), transport.placement(), mode, stats, processes, outcome.failure.as_ref())?;
     name_external(&mut o.summary, transport);
     Ok((o, outcome.failure))
 }

@@ -64,10 +64,7 @@ impl ControllerNode {
         cfg.torque_limit_nm = flight.torque_limit_nm;
         let delay_s = scn.timing.compute_delay_s;
         let delay_model = (delay_s > 0.0).then(|| PointingModel::new(&flight.inertia_b_kg_m2, delay_s));
-        let wheels = match &flight.wheels {
-            Some(set) => Some(WheelCommander::new(set, flight.magnetorquer.as_ref(), &cfg)?),
-            None => None,
-        };
+        let wheels = flight.wheel_commander(&scn.controller)?;
         let law = match cfg.kind {
             ControllerKind::Mpc => Law::Mpc(Box::new(Mpc::new(&model, &cfg)?)),
             ControllerKind::Lqr => Law::Lqr(Box::new(Lqr::new(&model, &cfg)?)),

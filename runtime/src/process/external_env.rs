@@ -130,10 +130,8 @@ pub fn write_env_files(file: &Path, envs: &[(&str, Vec<(String, String)>)]) -> s
     let mut sh = String::from("# finepoint run --external: the environment of its external node(s)\n");
     if let Some((_, first)) = envs.first() {
         for (k, v) in first {
-            if k == "FINEPOINT_ROLE" && envs.len() > 1 {
-                continue;
-            }
-            if k == "FINEPOINT_EXTERNAL_COMMAND" && envs.len() > 1 {
+            // With both roles external, what differs by role is left to each node.
+            if envs.len() > 1 && (k == "FINEPOINT_ROLE" || k == "FINEPOINT_EXTERNAL_COMMAND") {
                 continue;
             }
             sh.push_str(&format!("export {k}='{v}'\n"));

@@ -30,6 +30,7 @@ use super::actuator::ActuatorKind;
 use super::Scenario;
 use crate::seeds::trial_rng;
 use finepoint_controller::wheels::WheelCommander;
+use finepoint_controller::ControllerConfig;
 use finepoint_plant::constants::ARCSEC_RAD;
 use finepoint_plant::magnetic::MagnetorquerConfig;
 use finepoint_plant::spacecraft::InertiaDispersion;
@@ -63,6 +64,19 @@ pub struct FlightModel {
     /// The magnetorquers the desaturation law commands (reaction wheels with
     /// `[actuator.magnetorquer]` only).
     pub magnetorquer: Option<MagnetorquerConfig>,
+}
+
+impl FlightModel {
+    /// The flight side's wheel commander (allocation, null-space law,
+    /// friction compensation, desaturation) for this flight model's wheel
+    /// set under the `[controller]` keys, planning within this model's
+    /// torque limit; None with the ideal torquer.
+    pub fn wheel_commander(&self, controller: &ControllerConfig) -> Result<Option<WheelCommander>, ConfigError> {
+        let Some(set) = &self.wheels else { return Ok(None) };
+        let mut cfg = controller.clone();
+        cfg.torque_limit_nm = self.torque_limit_nm;
+        WheelCommander::new(set, self.magnetorquer.as_ref(), &cfg).map(Some)
+    }
 }
 
 /// The sensors' true mountings, which the flight side does not know: only

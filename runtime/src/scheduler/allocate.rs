@@ -28,12 +28,8 @@ impl BodyTorqueAllocation {
     /// The allocation of `scn`'s flight model, or None with the ideal torquer.
     pub fn new(scn: &Scenario) -> Result<Option<Self>, RunError> {
         let flight = scn.flight_model().map_err(|e| RunError::Build(e.to_string()))?;
-        let Some(set) = &flight.wheels else { return Ok(None) };
-        let mut cfg = scn.controller.clone();
-        cfg.torque_limit_nm = flight.torque_limit_nm;
-        let commander =
-            WheelCommander::new(set, flight.magnetorquer.as_ref(), &cfg).map_err(|e| RunError::Build(e.to_string()))?;
-        Ok(Some(Self { commander }))
+        let commander = flight.wheel_commander(&scn.controller).map_err(|e| RunError::Build(e.to_string()))?;
+        Ok(commander.map(|commander| Self { commander }))
     }
 
     /// Turn `cmd`'s body torque into wheel torques and a dipole, in place

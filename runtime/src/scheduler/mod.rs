@@ -40,6 +40,14 @@ impl Transport {
             Transport::Ipc(_) => "ipc",
         }
     }
+
+    /// Where the nodes run, as summary.json's `placement` says it.
+    pub fn placement(&self) -> String {
+        match self {
+            Transport::Inproc => "in-process threads, unpinned".to_string(),
+            Transport::Ipc(o) => crate::process::placement(o.pin),
+        }
+    }
 }
 
 pub use crate::run_error::{NodeOutput, RunError};

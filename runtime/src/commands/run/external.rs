@@ -28,11 +28,7 @@ pub(super) fn failed_at_start(
     e: &RunError,
 ) -> Result<RunOutcome, CommandError> {
     let processes = Processes { scheduler: std::process::id(), estimator: 0, controller: 0 };
-    let placement = match transport {
-        Transport::Inproc => "in-process threads, unpinned".to_string(),
-        Transport::Ipc(o) => crate::process::placement(o.pin),
-    };
-    let mut o = summarise_run(scn, transport.name(), placement, mode, new_stats(scn, mode, 0.0), processes, Some(e))?;
+    let mut o = summarise_run(scn, transport.name(), transport.placement(), mode, new_stats(scn, mode, 0.0), processes, Some(e))?;
     name_external(&mut o.summary, transport);
     Ok(o)
 }
